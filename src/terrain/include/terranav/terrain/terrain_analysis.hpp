@@ -1,0 +1,87 @@
+#pragma once
+// Terrain analysis layers, computed once per map (DESIGN section 4):
+//  - plane fit z = a x + b y + c over the exact disk of radius r around every cell (least squares,
+//    prefix sums of the moments): slope = angle of the plane normal from +z, roughness = RMS
+//    point-to-plane distance (paper, Slope-Roughness);
+//  - Sock traversability (paper, Path Planning): S_h, S_v, S = alpha S_h + (1 - alpha) S_v,
+//    p = exp(-lambda S), traversable iff p > 0.5;
+//  - exact Euclidean distance from every cell centre to the nearest untraversable cell centre;
+//  - step height: max minus min elevation over the same disk.
+// Unknown cells (NaN): see TerrainAnalysisParams::unknown_is_traversable and each layer's comment.
+
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include "terranav/core/grid_geometry.hpp"
+#include "terranav/terrain/elevation_map.hpp"
+
+namespace terranav {
+
+/// Parameters of the terrain analysis; validate() throws InputError for impossible values.
+struct TerrainAnalysisParams {
+  double footprint_radius_m = 0.3;      ///< plane-fit / step-height disk radius r
+  double sock_delta_m = 0.15;           ///< Sock's Delta in metres (rounded to whole cells, >= 1)
+  double sock_lambda = 5.0;             ///< Sock's lambda (1/unit of S)
+  double sock_alpha = 0.5;              ///< weight of S_h (x direction); 0.5 is the paper's mean
+  bool unknown_is_traversable = false;  ///< treat unknown cells as traversable (never by default)
+
+  void validate(const char* source = "terrain analysis") const;
+  /// Delta in whole cells for a given resolution (at least 1).
+  int sockDeltaCells(double resolution) const;
+  /// Disk radius in cells (r / res, not rounded).
+  double radiusCells(double resolution) const { return footprint_radius_m / resolution; }
+};
+
+using MaskLayer = Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic>;
+
+/// Typed analysis layers over the map's geometry, all indexed (ix, iy).
+struct TerrainLayers {
+  GridGeometry geometry;
+  TerrainAnalysisParams params;
+  Eigen::MatrixXf slope_rad;    ///< NaN if any cell of the disk is unknown (unless allowed)
+  Eigen::MatrixXf roughness_m;  ///< NaN like slope_rad
+  Eigen::MatrixXf
+      sock_score;  ///< S; NaN if the cell or one of its 4 neighbours at Delta is unknown
+  Eigen::MatrixXf traversability;  ///< p = exp(-lambda S); NaN where S is NaN
+  MaskLayer traversable;           ///< 1 iff p > 0.5; unknown -> unknown_is_traversable
+  Eigen::MatrixXf distance_to_untraversable_m;  ///< +inf if no untraversable cell exists
+  Eigen::MatrixXf step_height_m;  ///< max - min over the disk's known cells; NaN if none known
+};
+
+/// Full analysis of a map (plane fit, Sock traversability, distance transform, step height).
+TerrainLayers analyzeTerrain(const ElevationMap& map, const TerrainAnalysisParams& params);
+
+/// Plane-fit slope and roughness layers only (prefix-sum implementation).
+void computePlaneFitLayers(const ElevationMap& map, const TerrainAnalysisParams& params,
+                           Eigen::MatrixXf& slope_rad, Eigen::MatrixXf& roughness_m);
+
+/// Sock score S and traversability p layers, and the traversable mask.
+void computeSockLayers(const ElevationMap& map, const TerrainAnalysisParams& params,
+                       Eigen::MatrixXf& sock_score, Eigen::MatrixXf& traversability,
+                       MaskLayer& traversable);
+
+/// Exact Euclidean distance (m) from each cell centre to the nearest cell with mask == 0
+/// (linear-time separable transform, Felzenszwalb and Huttenlocher). +inf if there is none.
+Eigen::MatrixXf distanceToBlocked(const MaskLayer& free_mask, double resolution);
+
+/// Result of one least-squares plane fit.
+struct PlaneFit {
+  double a = 0.0, b = 0.0, c = 0.0;  ///< z = a x + b y + c, x and y relative to the disk centre
+  double slope_rad = 0.0;
+  double roughness_m = 0.0;
+  int point_count = 0;
+  bool valid = false;  ///< false when fewer than 3 non-collinear known points (or unknown in disk)
+};
+
+/// The paper's literal per-point plane fit over the cells whose centres lie within r of
+/// `center` (kept for tests and speed comparisons).
+PlaneFit referencePlaneFit(const ElevationMap& map, const Eigen::Vector2d& center, double radius_m,
+                           bool allow_unknown = false);
+
+/// Literal nearest-untraversable search: distance (m) from `center` to the nearest cell centre
+/// with traversable == 0, scanning outward ring by ring. +inf if none.
+double referenceDistanceToBlocked(const MaskLayer& free_mask, const GridGeometry& geometry,
+                                  const Eigen::Vector2d& center);
+
+}  // namespace terranav

@@ -1,0 +1,44 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test program per layer folder: tests/<layer>/*_test.cpp (label unit) and
+# *_itest.cpp (label integration). Tests find the authors' data and the scenarios through
+# environment variables set here, so a test can also be run by hand from any folder.
+set(TERRANAV_TEST_ENV
+  "TERRANAV_AUTHORS_DATA=${TERRANAV_AUTHORS_DATA}"
+  "TERRANAV_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+
+function(terranav_add_test_program layer)
+  cmake_parse_arguments(T "" "" "DEPS" ${ARGN})
+  foreach(kind test itest)
+    file(GLOB _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*_${kind}.cpp")
+    if(NOT _sources)
+      continue()
+    endif()
+    string(REPLACE "/" "_" _name "${layer}")
+    set(_target terranav_${_name}_${kind}s)
+    add_executable(${_target} ${_sources})
+    target_link_libraries(${_target} PRIVATE ${T_DEPS} GTest::gtest GTest::gtest_main)
+    target_compile_definitions(${_target} PRIVATE
+      TERRANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    terranav_set_build_flags(${_target})
+    if(kind STREQUAL "test")
+      set(_label unit)
+    else()
+      set(_label integration)
+    endif()
+    gtest_discover_tests(${_target} PROPERTIES LABELS ${_label} ENVIRONMENT "${TERRANAV_TEST_ENV}"
+                         DISCOVERY_TIMEOUT 60)
+  endforeach()
+endfunction()
+
+terranav_add_test_program(core DEPS terranav::core)
+terranav_add_test_program(terrain DEPS terranav::terrain)
+foreach(_layer robot costs planners sim viz navigation apps)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${_layer}/CMakeLists.txt")
+    add_subdirectory(${_layer})
+  endif()
+endforeach()
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/install/CMakeLists.txt")
+  add_subdirectory(install)
+endif()
