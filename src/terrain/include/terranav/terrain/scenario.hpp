@@ -1,0 +1,44 @@
+#pragma once
+// Scenario files (scenarios/*.yaml): a terrain (seeded primitives or a map file), tasks (explicit
+// start/goal poses, the authors' task file, or a seeded generator), and robot and controller
+// parameter sets by name. Parsing is strict: an unknown key is an error listing the valid keys.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "terranav/terrain/elevation_map.hpp"
+#include "terranav/terrain/map_io.hpp"
+
+namespace terranav {
+
+/// Where relative data references in a scenario are resolved.
+struct ScenarioContext {
+  /// Folder of the authors' published experiments (holds data/ and results/); empty = unset.
+  std::string authors_data_dir;
+};
+
+/// A loaded scenario: the terrain, its tasks, and named parameter presets.
+struct Scenario {
+  std::string name;
+  std::string source_file;
+  std::string description;
+  ElevationMap map;
+  std::vector<NavTask> tasks;
+  std::string robot;       ///< robot preset name (empty = default)
+  std::string controller;  ///< controller preset name (empty = default)
+  std::uint64_t seed = 0;
+};
+
+/// Default authors-data folder: $TERRANAV_AUTHORS_DATA if set, else
+/// ../shared/reference/authors-experiments relative to the working directory, when it exists.
+std::string defaultAuthorsDataDir();
+
+/// Loads and builds a scenario file. Throws InputError naming file, key and value.
+Scenario loadScenario(const std::string& path, const ScenarioContext& context);
+
+/// Loads a scenario (.yaml) or a bare map file (.xml/.asc/.png) as a scenario without tasks.
+Scenario loadMapOrScenario(const std::string& path, const ScenarioContext& context);
+
+}  // namespace terranav
