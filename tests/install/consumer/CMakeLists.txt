@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.22)
+project(terranav_consumer LANGUAGES CXX)
+find_package(terranav 0.1 REQUIRED)
+add_executable(terranav_consumer main.cpp)
+target_link_libraries(terranav_consumer PRIVATE terranav::terrain)
