@@ -18,6 +18,10 @@
 
 namespace terranav {
 
+/// Relative slack on the disk radius, so a cell centre at exactly r (e.g. 6 cells for r = 0.3 m
+/// at 5 cm, where 0.3 / 0.05 rounds below 6 in floating point) belongs to the disk.
+constexpr double kDiskRadiusSlack = 1e-9;
+
 /// Parameters of the terrain analysis; validate() throws InputError for impossible values.
 struct TerrainAnalysisParams {
   double footprint_radius_m = 0.3;      ///< plane-fit / step-height disk radius r
@@ -56,10 +60,17 @@ TerrainLayers analyzeTerrain(const ElevationMap& map, const TerrainAnalysisParam
 void computePlaneFitLayers(const ElevationMap& map, const TerrainAnalysisParams& params,
                            Eigen::MatrixXf& slope_rad, Eigen::MatrixXf& roughness_m);
 
-/// Sock score S and traversability p layers, and the traversable mask.
+/// Sock score S and traversability p layers, and the traversable mask. S_h is the difference
+/// along x (ix +- Delta; the paper's column index j), S_v along y; at the border the missing
+/// neighbour is the outermost cell and the denominator its actual distance (one-sided).
 void computeSockLayers(const ElevationMap& map, const TerrainAnalysisParams& params,
                        Eigen::MatrixXf& sock_score, Eigen::MatrixXf& traversability,
                        MaskLayer& traversable);
+
+/// Step height layer: max - min of the known elevations over the disk of radius
+/// params.footprint_radius_m around every cell (NaN where the disk holds no known cell).
+void computeStepHeightLayer(const ElevationMap& map, const TerrainAnalysisParams& params,
+                            Eigen::MatrixXf& step_height_m);
 
 /// Exact Euclidean distance (m) from each cell centre to the nearest cell with mask == 0
 /// (linear-time separable transform, Felzenszwalb and Huttenlocher). +inf if there is none.
