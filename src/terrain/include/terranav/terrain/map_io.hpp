@@ -5,7 +5,11 @@
 //   .asc  ESRI ASCII grid (ncols, nrows, xllcorner|xllcenter, yllcorner|yllcenter, cellsize,
 //         NODATA_value; first data row is the northernmost, i.e. largest y)
 //   .png  16-bit greyscale heightmap with a YAML sidecar (<name>.yaml: resolution, origin,
-//         min_height, max_height); grey 0 = min_height, 65535 = max_height; image row 0 = max y
+//         min_height, max_height, optional unknown_value); grey g maps linearly,
+//         z = min_height + g / 65535 (max_height - min_height); image row 0 = max y. 16-bit grey
+//         has no NaN: a sidecar `unknown_value: <g>` marks the grey level of unknown cells. The
+//         writer reserves grey 0 for unknown only when the map has unknown cells (it then lowers
+//         min_height by one grey step so the known heights use greys 1..65535).
 // Every reader throws InputError naming the file, the line or key and the bad value.
 
 #include <string>
@@ -18,17 +22,28 @@ namespace terranav {
 
 /// Reads a map; the format is chosen by extension (.xml, .asc, .png).
 ElevationMap loadElevationMap(const std::string& path);
-/// Writes a map; the format is chosen by extension (.asc, .png with sidecar .yaml).
+/// Writes a map; the format is chosen by extension (.xml, .asc, .png with sidecar .yaml).
 void saveElevationMap(const ElevationMap& map, const std::string& path);
 
+/// Reads the authors' XML map (grid_map indexing: row r = x, column c = y, both decreasing from the
+/// +x/+y corner, map centred on the origin); "nan" cells become unknown.
 ElevationMap loadAuthorsXmlMap(const std::string& path);
+/// Writes a map in the authors' XML layout (the inverse of loadAuthorsXmlMap; NaN -> "nan").
+/// The map is stored centred on the origin, as the format has no origin field.
+void saveAuthorsXmlMap(const ElevationMap& map, const std::string& path);
+/// Reads an ESRI ASCII grid; NODATA cells become unknown (NaN).
 ElevationMap loadAsciiGrid(const std::string& path);
+/// Writes an ESRI ASCII grid with full float precision (exact round trip); NaN -> NODATA_value.
 void saveAsciiGrid(const ElevationMap& map, const std::string& path);
 /// Writes any float layer with the map's geometry as .asc (NaN -> NODATA).
 void saveAsciiGridLayer(const Eigen::MatrixXf& layer, const GridGeometry& geometry,
                         const std::string& path);
+/// Reads a 16-bit (or 8-bit) greyscale PNG and its YAML sidecar (same stem, .yaml).
 ElevationMap loadPngHeightmap(const std::string& path);
+/// Writes a 16-bit greyscale PNG and its sidecar; heights round to (max - min) / 65535.
 void savePngHeightmap(const ElevationMap& map, const std::string& path);
+/// Path of the YAML sidecar of a PNG heightmap: same folder and stem, extension .yaml.
+std::string pngSidecarPath(const std::string& png_path);
 
 /// A navigation task: start and goal poses.
 struct NavTask {
@@ -38,6 +53,7 @@ struct NavTask {
 };
 
 /// Reads the authors' task file (tasks_map_N.xml): <task id><start pos_x pos_y q_z q_w/><goal/>.
+/// Yaw comes from the quaternion (yaw-only: q_x = q_y = 0); q_x and q_y may be omitted.
 std::vector<NavTask> loadAuthorsTasks(const std::string& path);
 
 }  // namespace terranav

@@ -1,0 +1,35 @@
+// Extension dispatch for the map readers and writers (formats in io_*.cpp).
+
+#include "terranav/terrain/map_io.hpp"
+
+#include <filesystem>
+
+#include "io_text.hpp"
+#include "terranav/core/error.hpp"
+
+namespace terranav {
+namespace {
+
+std::string extensionOf(const std::string& path) {
+  return io::lowerCase(std::filesystem::path(path).extension().string());
+}
+
+}  // namespace
+
+ElevationMap loadElevationMap(const std::string& path) {
+  const std::string ext = extensionOf(path);
+  if (ext == ".xml") return loadAuthorsXmlMap(path);
+  if (ext == ".asc") return loadAsciiGrid(path);
+  if (ext == ".png") return loadPngHeightmap(path);
+  throwInputError(path, "extension", "unknown map format; expected .xml, .asc or .png", ext);
+}
+
+void saveElevationMap(const ElevationMap& map, const std::string& path) {
+  const std::string ext = extensionOf(path);
+  if (ext == ".xml") return saveAuthorsXmlMap(map, path);
+  if (ext == ".asc") return saveAsciiGrid(map, path);
+  if (ext == ".png") return savePngHeightmap(map, path);
+  throwInputError(path, "extension", "unknown map format; expected .xml, .asc or .png", ext);
+}
+
+}  // namespace terranav
