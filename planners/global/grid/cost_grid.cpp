@@ -1,0 +1,94 @@
+#include "terranav/planners/global/cost_grid.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "terranav/core/error.hpp"
+
+namespace terranav {
+
+void CostGrid::validate(const char* source) const {
+  geometry.validate(source);
+  TERRANAV_REQUIRE(free.rows() == geometry.size_x && free.cols() == geometry.size_y &&
+                       cost_per_m.rows() == geometry.size_x && cost_per_m.cols() == geometry.size_y,
+                   source, "layers", "free mask and cost layer must match the geometry",
+                   toText(free.rows()) + "x" + toText(free.cols()));
+  TERRANAV_REQUIRE(std::isfinite(c_min) && c_min > 0.0, source, "c_min", "must be positive",
+                   toText(c_min));
+  for (int iy = 0; iy < geometry.size_y; ++iy)
+    for (int ix = 0; ix < geometry.size_x; ++ix)
+      if (free(ix, iy))
+        TERRANAV_REQUIRE(cost_per_m(ix, iy) >= c_min * (1.0 - 1e-6), source,
+                         "cost_per_m(" + toText(ix) + "," + toText(iy) + ")",
+                         "a free cell costs less than c_min", toText(cost_per_m(ix, iy)));
+}
+
+SegmentTrace traceSegment(const CostGrid& grid, const Eigen::Vector2d& a,
+                          const Eigen::Vector2d& b) {
+  SegmentTrace out;
+  const GridGeometry& g = grid.geometry;
+  if (!g.contains(a) || !g.contains(b)) return out;
+  const double inv = 1.0 / g.resolution;
+  const Eigen::Vector2d ua = (a - g.origin) * inv, ub = (b - g.origin) * inv;
+  int ix = static_cast<int>(std::floor(ua.x())), iy = static_cast<int>(std::floor(ua.y()));
+  const int ex = static_cast<int>(std::floor(ub.x())), ey = static_cast<int>(std::floor(ub.y()));
+  const double dx = ub.x() - ua.x(), dy = ub.y() - ua.y();
+  const double length = (b - a).norm();
+  const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  // Parameter t in [0, 1] along the segment at which the next x / y grid line is crossed.
+  const double tdx = dx != 0.0 ? 1.0 / std::fabs(dx) : kInf;
+  const double tdy = dy != 0.0 ? 1.0 / std::fabs(dy) : kInf;
+  double tx = dx != 0.0 ? (dx > 0 ? ix + 1 - ua.x() : ua.x() - ix) * tdx : kInf;
+  double ty = dy != 0.0 ? (dy > 0 ? iy + 1 - ua.y() : ua.y() - iy) * tdy : kInf;
+  constexpr double kVertexEps = 1e-9;
+  const int max_steps = std::abs(ex - ix) + std::abs(ey - iy) + 1;
+  double t = 0.0, cost = 0.0;
+  for (int step = 0; step <= max_steps; ++step) {
+    if (!grid.isFree(ix, iy)) return out;
+    const bool last = (ix == ex && iy == ey) || step == max_steps;
+    const double t_next = last ? 1.0 : std::min(std::min(tx, ty), 1.0);
+    cost += grid.cost_per_m(ix, iy) * (t_next - t) * length;
+    if (last) break;
+    t = t_next;
+    if (std::fabs(tx - ty) <= kVertexEps) {
+      // Through a grid vertex: both cells beside the vertex must be free.
+      if (!grid.isFree(ix + sx, iy) || !grid.isFree(ix, iy + sy)) return out;
+      ix += sx;
+      iy += sy;
+      tx += tdx;
+      ty += tdy;
+    } else if (tx < ty) {
+      ix += sx;
+      tx += tdx;
+    } else {
+      iy += sy;
+      ty += tdy;
+    }
+  }
+  out.free = true;
+  out.cost = cost;
+  return out;
+}
+
+double polylineCost(const CostGrid& grid, const std::vector<Eigen::Vector2d>& points) {
+  double cost = 0.0;
+  for (size_t i = 1; i < points.size(); ++i) {
+    const SegmentTrace s = traceSegment(grid, points[i - 1], points[i]);
+    if (!s.free) return std::numeric_limits<double>::infinity();
+    cost += s.cost;
+  }
+  return cost;
+}
+
+CostGrid uniformCostGrid(const GridGeometry& geometry, const MaskLayer& free) {
+  CostGrid grid;
+  grid.geometry = geometry;
+  grid.free = free;
+  grid.cost_per_m = Eigen::MatrixXf::Ones(geometry.size_x, geometry.size_y);
+  grid.c_min = 1.0;
+  grid.validate("uniform cost grid");
+  return grid;
+}
+
+}  // namespace terranav
