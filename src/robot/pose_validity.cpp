@@ -58,7 +58,10 @@ PoseValidity::PoseValidity(const ElevationMap& map, const TerrainLayers& layers,
     for (int ix = 0; ix < nx; ++ix)
       ok(ix, iy) = layers.traversable(ix, iy) && (allow || map.isKnown(ix, iy)) ? 1 : 0;
   const Eigen::MatrixXf blocked_distance = distanceToBlocked(ok, res);
+  // Squared distances between cell centres are whole numbers of cells^2; the slack absorbs the
+  // float rounding of the distance layer.
   const double r_cells = robot_.footprint_radius_m / res * (1.0 + kDiskRadiusSlack);
+  const double r2_cells = r_cells * r_cells + 1e-3;
 
   // Support-plane gradient by central differences over +-k cells (one-sided at the border).
   const int k = std::max(1, static_cast<int>(std::lround(robot_.footprint_radius_m / res)));
@@ -81,7 +84,7 @@ PoseValidity::PoseValidity(const ElevationMap& map, const TerrainLayers& layers,
       const float slope = layers.slope_rad(ix, iy), rough = layers.roughness_m(ix, iy);
       if (!allow && !map.isKnown(ix, iy))
         f = PoseFault::kUnknown;
-      else if (blocked_distance(ix, iy) / res <= r_cells)
+      else if (std::pow(blocked_distance(ix, iy) / res, 2) <= r2_cells)
         f = PoseFault::kUntraversable;
       else if (std::isnan(slope) || std::isnan(rough))
         f = allow ? PoseFault::kNone : PoseFault::kUnknown;
