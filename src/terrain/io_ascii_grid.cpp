@@ -85,7 +85,10 @@ ElevationMap loadAsciiGrid(const std::string& path) {
     if (tokens.empty()) continue;
     if (!std::isalpha(static_cast<unsigned char>(tokens[0][0]))) break;
     const std::string key = io::lowerCase(tokens[0]);
-    if (std::find(std::begin(kKeys), std::end(kKeys), key) == std::end(kKeys))
+    const bool known = std::find(std::begin(kKeys), std::end(kKeys), key) != std::end(kKeys);
+    // Once the required keys are in, a word is a bad data value (e.g. "nan"), not a header key.
+    if (!known && header.count("ncols") && header.count("nrows") && header.count("cellsize")) break;
+    if (!known)
       throwInputError(path, lineKey(lines[next].number),
                       "unknown header key; valid keys are: ncols, nrows, xllcorner|xllcenter, "
                       "yllcorner|yllcenter, cellsize, NODATA_value",

@@ -295,6 +295,8 @@ TEST_F(MapIoTest, AsciiGridBadInputsNameTheLine) {
                    {"wide.asc", "line 7", "has 3 values but ncols is 2"});
   expectInputError([&] { loadAsciiGrid(write("short.asc", header + "1 2\n")); },
                    {"short.asc", "file ends after 1 data rows but nrows is 2"});
+  expectInputError([&] { loadAsciiGrid(write("nan0.asc", header + "nan 2\n3 4\n")); },
+                   {"nan0.asc", "line 6, column 1", "NODATA_value", "'nan'"});
   expectInputError([&] { loadAsciiGrid(write("nan.asc", header + "1 2\nnan 4\n")); },
                    {"nan.asc", "line 7, column 1", "NODATA_value", "'nan'"});
   expectInputError([&] { loadAsciiGrid(write("word.asc", header + "1 2\n3 four\n")); },

@@ -409,6 +409,33 @@ TEST_F(ScenarioTest, DefaultAuthorsDataDirPrefersTheEnvironment) {
     ::unsetenv("TERRANAV_AUTHORS_DATA");
 }
 
+TEST_F(ScenarioTest, ProceduralMapsMatchTheAuthorsMapsWhenDataIsSet) {
+  const ScenarioContext context = authorsContext();
+  if (context.authors_data_dir.empty())
+    GTEST_SKIP() << "TERRANAV_AUTHORS_DATA is empty: authors' data not available";
+  const auto maxDifference = [](const ElevationMap& a, const ElevationMap& b) {
+    EXPECT_EQ(a.sizeX(), b.sizeX());
+    EXPECT_EQ(a.sizeY(), b.sizeY());
+    EXPECT_TRUE(a.geometry().origin.isApprox(b.geometry().origin));
+    return (a.elevation() - b.elevation()).cwiseAbs().maxCoeff();
+  };
+  const std::string data = context.authors_data_dir + "/data/";
+  // Ramp: same surfaces, cliff and ramp; the authors' ramp profile sits half a cell (2.5 mm of
+  // height) higher.
+  const float ramp = maxDifference(loadScenario(scenarioDir() + "/ramp.yaml", context).map,
+                                   loadElevationMap(data + "map_2.xml"));
+  EXPECT_LT(ramp, 0.003f);
+  // Cone: same cone; the authors' heights are quantised along the flank.
+  const ElevationMap cone = loadScenario(scenarioDir() + "/cone.yaml", context).map;
+  const ElevationMap map_1 = loadElevationMap(data + "map_1.xml");
+  EXPECT_LT(maxDifference(cone, map_1), 0.1f);
+  EXPECT_LT((cone.elevation() - map_1.elevation()).cwiseAbs().mean(), 0.01f);
+  // Pits: the paper's 2.5 m pits against the authors' 2.0 m ones: 0.5 x 0.5 m more per pit.
+  const ElevationMap pits = loadScenario(scenarioDir() + "/pits.yaml", context).map;
+  const ElevationMap map_3 = loadElevationMap(data + "map_3.xml");
+  EXPECT_EQ(((pits.elevation() - map_3.elevation()).cwiseAbs().array() > 1e-6f).count(), 200);
+}
+
 TEST(TerrainBuilderTest, ConeProfileIsExactAtCellCentres) {
   GridGeometry g;
   g.resolution = 0.5;

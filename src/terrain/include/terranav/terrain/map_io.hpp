@@ -35,7 +35,7 @@ void saveAuthorsXmlMap(const ElevationMap& map, const std::string& path);
 ElevationMap loadAsciiGrid(const std::string& path);
 /// Writes an ESRI ASCII grid with full float precision (exact round trip); NaN -> NODATA_value.
 void saveAsciiGrid(const ElevationMap& map, const std::string& path);
-/// Writes any float layer with the map's geometry as .asc (NaN -> NODATA).
+/// Writes any float layer with the map's geometry as .asc (NaN and +/-inf -> NODATA_value).
 void saveAsciiGridLayer(const Eigen::MatrixXf& layer, const GridGeometry& geometry,
                         const std::string& path);
 /// Reads a 16-bit (or 8-bit) greyscale PNG and its YAML sidecar (same stem, .yaml).
