@@ -27,9 +27,10 @@ using tinyxml2::XMLElement;
 void parseXmlFile(XMLDocument& doc, const std::string& path) {
   const std::string text = readFile(path);
   if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
-    const char* message = doc.ErrorStr();
-    throwInputError(path, "line " + std::to_string(doc.ErrorLineNum()),
-                    std::string("malformed or truncated XML: ") + (message ? message : ""));
+    const char* name = doc.ErrorName();
+    throwInputError(
+        path, "line " + std::to_string(doc.ErrorLineNum()),
+        std::string("malformed or truncated XML (") + (name ? name : "parse error") + ")");
   }
 }
 

@@ -351,6 +351,12 @@ TEST_F(ScenarioTest, StrictKeysAndClearErrors) {
                      ScenarioContext{(dir_ / "nowhere").string()});
       },
       {"a2.yaml", "terrain.map", "does not exist"});
+  expectInputError(
+      [&] {
+        loadScenario(write("seed.yaml", "seed: -1\nterrain: {size: [1, 1], resolution: 0.1}\n"),
+                     {});
+      },
+      {"seed.yaml", "seed", "expected an integer", "'-1'"});
   expectInputError([&] { loadScenario(write("m.yaml", "terrain: {map: missing.asc}\n"), {}); },
                    {"m.yaml", "terrain.map", "file not found", "missing.asc"});
   expectInputError(
