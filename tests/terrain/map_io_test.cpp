@@ -10,6 +10,7 @@
 #include <fstream>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -335,6 +336,73 @@ TEST_F(MapIoTest, PngRoundTripWithinOneGreyStep) {
                            std::istreambuf_iterator<char>());
     EXPECT_EQ(text.find("unknown_value: 0") != std::string::npos, with_unknown);
   }
+}
+
+// A minimal PNG built by hand (stored deflate blocks, no compression), independent of libpng's
+// writer: 16-bit grey, rows given top (row 0) first.
+std::string handMadeGrey16Png(int width, int height, const std::vector<std::uint16_t>& pixels) {
+  const auto crc32 = [](const std::string& bytes) {
+    std::uint32_t crc = 0xFFFFFFFFu;
+    for (unsigned char b : bytes) {
+      crc ^= b;
+      for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+    }
+    return crc ^ 0xFFFFFFFFu;
+  };
+  const auto be32 = [](std::uint32_t v) {
+    return std::string{static_cast<char>(v >> 24), static_cast<char>(v >> 16),
+                       static_cast<char>(v >> 8), static_cast<char>(v)};
+  };
+  const auto chunk = [&](const std::string& type, const std::string& data) {
+    return be32(static_cast<std::uint32_t>(data.size())) + type + data + be32(crc32(type + data));
+  };
+  std::string raw;
+  for (int k = 0; k < height; ++k) {
+    raw += '\0';  // filter: none
+    for (int j = 0; j < width; ++j) {
+      const std::uint16_t g = pixels[static_cast<std::size_t>(k) * width + j];
+      raw += static_cast<char>(g >> 8);
+      raw += static_cast<char>(g & 0xFF);
+    }
+  }
+  std::uint32_t a = 1, b = 0;  // Adler-32
+  for (unsigned char c : raw) {
+    a = (a + c) % 65521u;
+    b = (b + a) % 65521u;
+  }
+  const auto len = static_cast<std::uint16_t>(raw.size());
+  std::string zlib = {'\x78',
+                      '\x01',
+                      '\x01',
+                      static_cast<char>(len & 0xFF),
+                      static_cast<char>(len >> 8),
+                      static_cast<char>(~len & 0xFF),
+                      static_cast<char>((~len >> 8) & 0xFF)};
+  zlib += raw + be32((b << 16) | a);
+  const std::string ihdr = be32(static_cast<std::uint32_t>(width)) +
+                           be32(static_cast<std::uint32_t>(height)) +
+                           std::string{'\x10', '\0', '\0', '\0', '\0'};
+  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + chunk("IDAT", zlib) +
+         chunk("IEND", "");
+}
+
+TEST_F(MapIoTest, PngReaderPutsImageRowZeroAtTheLargestY) {
+  // 3 columns (x) x 2 rows (y); grey = 1000 * (row + 1) + column, every pixel distinct.
+  const std::vector<std::uint16_t> pixels = {1000, 1001, 1002, 2000, 2001, 65535};
+  write("hand.png", handMadeGrey16Png(3, 2, pixels));
+  write("hand.yaml",
+        "resolution: 0.5\norigin: [1.0, -2.0]\nmin_height: -1.0\nmax_height: 64.535\n"
+        "unknown_value: 2001\n");
+  const ElevationMap map = loadElevationMap(path("hand.png"));
+  ASSERT_EQ(map.sizeX(), 3);
+  ASSERT_EQ(map.sizeY(), 2);
+  const double scale = 65.535 / 65535.0;                 // 1 mm per grey level
+  EXPECT_NEAR(map.at(0, 1), -1.0 + scale * 1000, 1e-6);  // image row 0 -> iy = 1 (top)
+  EXPECT_NEAR(map.at(2, 1), -1.0 + scale * 1002, 1e-6);
+  EXPECT_NEAR(map.at(0, 0), -1.0 + scale * 2000, 1e-6);
+  EXPECT_FALSE(map.isKnown(1, 0));                              // unknown_value
+  EXPECT_NEAR(*map.cellHeightAt({2.25, -1.75}), 64.535, 1e-5);  // bottom-right pixel
+  EXPECT_NEAR(*map.cellHeightAt({1.25, -1.25}), -1.0 + scale * 1000, 1e-6);
 }
 
 TEST_F(MapIoTest, PngSidecarProblemsAreReported) {

@@ -313,6 +313,22 @@ TEST_F(ScenarioTest, TaskListAndRelativeMapPaths) {
   EXPECT_TRUE(s.robot_file.empty());
 }
 
+TEST_F(ScenarioTest, PrimitivesDrawOntoAMapFile) {
+  write("base.asc", "ncols 4\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n1 2 3 4\n5 6 7 8\n");
+  const Scenario s =
+      loadScenario(write("on_map.yaml",
+                         "terrain:\n  map: base.asc\n  primitives:\n"
+                         "    - {type: pit, min: [0, 0], max: [2, 1], depth: 0.5}\n"),
+                   {});
+  EXPECT_FLOAT_EQ(*s.map.cellHeightAt({0.5, 0.5}), 4.5f);
+  EXPECT_FLOAT_EQ(*s.map.cellHeightAt({1.5, 0.5}), 5.5f);
+  EXPECT_FLOAT_EQ(*s.map.cellHeightAt({2.5, 0.5}), 7.0f);
+  EXPECT_FLOAT_EQ(*s.map.cellHeightAt({0.5, 1.5}), 1.0f);
+  expectInputError(
+      [&] { loadScenario(write("both.yaml", "terrain: {map: base.asc, resolution: 0.1}\n"), {}); },
+      {"both.yaml", "terrain.resolution", "not allowed together with `map`"});
+}
+
 TEST_F(ScenarioTest, StrictKeysAndClearErrors) {
   expectInputError(
       [&] {
@@ -440,6 +456,52 @@ TEST_F(ScenarioTest, ProceduralMapsMatchTheAuthorsMapsWhenDataIsSet) {
   const ElevationMap pits = loadScenario(scenarioDir() + "/pits.yaml", context).map;
   const ElevationMap map_3 = loadElevationMap(data + "map_3.xml");
   EXPECT_EQ(((pits.elevation() - map_3.elevation()).cwiseAbs().array() > 1e-6f).count(), 200);
+}
+
+TEST(TerrainBuilderTest, SingleBumpIsAGaussianAndNoiseStaysWithinItsAmplitude) {
+  GridGeometry g;
+  g.resolution = 0.1;
+  g.size_x = 30;
+  g.size_y = 20;
+  g.origin = Eigen::Vector2d(-1.5, -1.0);
+  ElevationMap map = makeFlatMap(g, 0.0);
+  RandomEngine rng(3);
+  const Box2 point{{0.25, -0.35}, {0.25, -0.35}};  // pins the centre
+  drawBumps(map, 1, 0.4, 0.4, 0.3, 0.3, point, rng, HeightCombine::kAdd);
+  for (int iy = 0; iy < g.size_y; ++iy)
+    for (int ix = 0; ix < g.size_x; ++ix) {
+      const double d2 = (g.cellCenter({ix, iy}) - Eigen::Vector2d(0.25, -0.35)).squaredNorm();
+      const double expected = 0.4 * std::exp(-d2 / (2 * 0.09));
+      ASSERT_NEAR(map.at(ix, iy), expected, 2e-4) << ix << "," << iy;  // 4-sigma cut-off
+    }
+  for (const double cell : {0.0, 0.45}) {
+    ElevationMap noisy = makeFlatMap(g, 2.0);
+    const Box2 region{{-1.0, -1.0}, {0.0, 1.0}};
+    drawNoise(noisy, 0.05, cell, region, rng, HeightCombine::kAdd);
+    EXPECT_LE((noisy.elevation().array() - 2.0f).abs().maxCoeff(), 0.05f + 1e-6f);
+    EXPECT_GT((noisy.elevation().array() - 2.0f).abs().maxCoeff(), 0.01f);
+    EXPECT_EQ(noisy.at(0, 0), 2.0f);  // x = -1.45 lies outside the region
+  }
+}
+
+TEST(TerrainBuilderTest, DiagonalRampRisesAlongItsAxisOnly) {
+  GridGeometry g;
+  g.resolution = 0.05;
+  g.size_x = 80;
+  g.size_y = 80;
+  g.origin = Eigen::Vector2d(-2.0, -2.0);
+  ElevationMap map = makeFlatMap(g, 0.0);
+  const Eigen::Vector2d from(-1.0, -1.0), to(1.0, 1.0);
+  drawRamp(map, from, to, 0.6, 0.1, 0.4, HeightCombine::kMax);
+  const Eigen::Vector2d u = (to - from).normalized();
+  const Eigen::Vector2d n(-u.y(), u.x());
+  for (int iy = 0; iy < g.size_y; ++iy)
+    for (int ix = 0; ix < g.size_x; ++ix) {
+      const Eigen::Vector2d d = g.cellCenter({ix, iy}) - from;
+      const double t = d.dot(u) / (to - from).norm();
+      const bool inside = t >= 0.0 && t <= 1.0 && std::abs(d.dot(n)) <= 0.3;
+      ASSERT_NEAR(map.at(ix, iy), inside ? 0.1 + 0.4 * t : 0.0, 1e-6) << ix << "," << iy;
+    }
 }
 
 TEST(TerrainBuilderTest, ConeProfileIsExactAtCellCentres) {
