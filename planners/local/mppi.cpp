@@ -39,7 +39,8 @@ void MppiParams::validate(const std::string& source) const {
 MppiParams readMppiParams(const ConfigNode& node, const MppiParams& defaults) {
   node.allowOnly({"batch_size", "time_steps", "iteration_count", "model_dt", "temperature",
                   "vx_std", "wz_std", "vx_max", "vx_min", "wz_max", "ax_max", "az_max",
-                  "warm_start", "predefined_cold_start", "include_mean_sample", "threads", "seed"});
+                  "warm_start", "predefined_cold_start", "predefined_every_step",
+                  "include_mean_sample", "threads", "seed"});
   MppiParams p = defaults;
   node.read("batch_size", p.batch_size);
   node.read("time_steps", p.time_steps);
@@ -55,6 +56,7 @@ MppiParams readMppiParams(const ConfigNode& node, const MppiParams& defaults) {
   node.read("az_max", p.limits.w_acc_max);
   node.read("warm_start", p.warm_start);
   node.read("predefined_cold_start", p.predefined_cold_start);
+  node.read("predefined_every_step", p.predefined_every_step);
   node.read("include_mean_sample", p.include_mean_sample);
   node.read("threads", p.threads);
   node.read("seed", p.seed);
@@ -104,6 +106,7 @@ std::string toYaml(const ControllerPreset& p) {
     << "\n  ax_max: " << m.limits.v_acc_max << "\n  az_max: " << m.limits.w_acc_max
     << "\n  warm_start: " << (m.warm_start ? "true" : "false")
     << "\n  predefined_cold_start: " << (m.predefined_cold_start ? "true" : "false")
+    << "\n  predefined_every_step: " << (m.predefined_every_step ? "true" : "false")
     << "\n  include_mean_sample: " << (m.include_mean_sample ? "true" : "false")
     << "\n  threads: " << m.threads << "\n  seed: " << m.seed << "\n"
     << "costs:\n"
@@ -158,8 +161,9 @@ void MppiController::reset(std::uint64_t seed) {
   cold_ = true;
 }
 
-void MppiController::sampleAndScore(Block& block, bool first_block, bool cold, const Pose2& pose,
-                                    const Twist& current, const CostContext& context) {
+void MppiController::sampleAndScore(Block& block, bool first_block, bool first, bool cold,
+                                    const Pose2& pose, const Twist& current,
+                                    const CostContext& context) {
   RolloutBatch& b = block.batch;
   const int size = b.samples();
   const int steps = b.steps();
@@ -176,12 +180,15 @@ void MppiController::sampleAndScore(Block& block, bool first_block, bool cold, c
     b.w.row(0) = mean_w_.transpose();
     fixed = 1;
   }
-  if (first_block && cold && params_.predefined_cold_start) {
+  const bool predefined =
+      first && ((cold && params_.predefined_cold_start) || params_.predefined_every_step);
+  if (first_block && predefined) {
     // Constant-control sequences give a cold start a spread of arcs to choose from.
     const float vmax = static_cast<float>(params_.limits.v_max_mps);
     const float wmax = static_cast<float>(params_.limits.w_max_radps);
     const float vs[] = {vmax, 0.5f * vmax};
-    const float ws[] = {-wmax, -0.5f * wmax, 0.0f, 0.5f * wmax, wmax};
+    const float ws[] = {-wmax,       -0.6f * wmax, -0.3f * wmax, -0.1f * wmax, 0.0f,
+                        0.1f * wmax, 0.3f * wmax,  0.6f * wmax,  wmax};
     for (float v : vs) {
       for (float w : ws) {
         if (fixed >= size) break;
@@ -206,15 +213,16 @@ MppiCommand MppiController::computeCommand(const Pose2& pose, const Twist& curre
   MppiCommand out;
   for (int it = 0; it < params_.iteration_count; ++it) {
     const bool cold = cold_ && it == 0;
+    const bool first = it == 0;
     if (blocks_.size() == 1) {
-      sampleAndScore(*blocks_[0], true, cold, pose, current, context);
+      sampleAndScore(*blocks_[0], true, first, cold, pose, current, context);
     } else {
       std::vector<std::thread> workers;
       workers.reserve(blocks_.size() - 1);
       for (std::size_t b = 1; b < blocks_.size(); ++b)
         workers.emplace_back(
-            [&, b] { sampleAndScore(*blocks_[b], false, cold, pose, current, context); });
-      sampleAndScore(*blocks_[0], true, cold, pose, current, context);
+            [&, b] { sampleAndScore(*blocks_[b], false, first, cold, pose, current, context); });
+      sampleAndScore(*blocks_[0], true, first, cold, pose, current, context);
       for (std::thread& w : workers) w.join();
     }
     int free = 0;

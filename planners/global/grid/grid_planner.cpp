@@ -191,10 +191,16 @@ GridPlanResult GridPlanner::plan(GridAlgorithm algorithm, const Eigen::Vector2d&
             cand_parent = p;
           }
         } else {
-          const SegmentTrace los = traceSegment(grid_, center(p), center(n));
-          if (los.free && g_[p] + los.cost < cand) {
-            cand = g_[p] + los.cost;
-            cand_parent = p;
+          // Trace path 2 only when its lower bound g(p) + c_min |p n| can beat both path 1
+          // and the best cost n already has (most traces are skipped this way).
+          const double bound = g_[p] + c_min * (center(p) - center(n)).norm();
+          const double best_known = seen_[n] == gen ? std::min(cand, g_[n]) : cand;
+          if (bound < best_known) {
+            const SegmentTrace los = traceSegment(grid_, center(p), center(n));
+            if (los.free && g_[p] + los.cost < cand) {
+              cand = g_[p] + los.cost;
+              cand_parent = p;
+            }
           }
         }
       }

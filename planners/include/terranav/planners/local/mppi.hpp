@@ -37,8 +37,11 @@ struct MppiParams {
   DiffDriveLimits limits;     ///< vx_min, vx_max, wz_max, ax_max, az_max
   bool warm_start = true;     ///< shift the previous optimal sequence by one step
   /// On a cold start, replace the first samples of the first iteration by constant-control
-  /// sequences (v in {v_max, v_max / 2}, w in {-w_max, -w_max / 2, 0, w_max / 2, w_max}).
+  /// sequences (v in {v_max, v_max / 2}, w in {0, +-0.1, +-0.3, +-0.6, +-1} w_max).
   bool predefined_cold_start = true;
+  /// Use the constant-control sequences in the first iteration of every control step, not only
+  /// on a cold start (explicit exploration of turn rates; white noise averages out over T).
+  bool predefined_every_step = false;
   /// Keep the current mean sequence (zero noise) as sample 0 of every iteration.
   bool include_mean_sample = false;
   int threads = 1;  ///< sample blocks rolled out and scored in parallel (1 = single thread)
@@ -102,7 +105,7 @@ class MppiController {
 
  private:
   struct Block;
-  void sampleAndScore(Block& block, bool first_block, bool cold, const Pose2& pose,
+  void sampleAndScore(Block& block, bool first_block, bool first, bool cold, const Pose2& pose,
                       const Twist& current, const CostContext& context);
 
   const TrajectoryCost& cost_;

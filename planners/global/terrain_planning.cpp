@@ -1,0 +1,84 @@
+#include "terranav/planners/global/terrain_planning.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "terranav/costs/terrain_cost_model.hpp"
+
+namespace terranav {
+
+TerrainPlanningContext::TerrainPlanningContext(ElevationMap map, const PlanningSetup& setup)
+    : setup_(setup) {
+  setup_.robot.validate("planning robot");
+  setup_.analysis.footprint_radius_m = setup_.robot.footprint_radius_m;
+  setup_.costs.footprint_radius_m = setup_.robot.footprint_radius_m;
+  setup_.costs.slope_crit_rad = setup_.robot.max_slope_rad;
+  setup_.costs.roughness_crit_m = setup_.robot.max_roughness_m;
+  map_ = std::make_unique<ElevationMap>(std::move(map));
+  layers_ = std::make_unique<TerrainLayers>(analyzeTerrain(*map_, setup_.analysis));
+  validity_ = std::make_unique<PoseValidity>(*map_, *layers_, setup_.robot, setup_.validity);
+  costs_ = std::make_unique<TerrainCostModel>(*map_, *layers_, setup_.costs);
+  search_grid_ = terrainCostGrid(*validity_, *costs_);
+  eval_grid_ = search_grid_;
+  eval_grid_.free = validity_->baseMask();
+  for (int iy = 0; iy < map_->sizeY(); ++iy)
+    for (int ix = 0; ix < map_->sizeX(); ++ix) {
+      const Eigen::Vector2d c = map_->geometry().cellCenter({ix, iy});
+      if (costs_->stateCost(c.x(), c.y()).collision) eval_grid_.free(ix, iy) = 0;
+    }
+}
+
+TerrainPlanningContext::~TerrainPlanningContext() = default;
+
+PathMetrics TerrainPlanningContext::evaluate(const Path& path) const {
+  PathMetrics m;
+  m.min_clearance_m = std::numeric_limits<double>::infinity();
+  if (path.empty()) return m;
+  std::vector<Eigen::Vector2d> points;
+  for (const Pose2& p : path) points.push_back(p.position());
+  m.cost = polylineCost(eval_grid_, points);
+  m.valid = std::isfinite(m.cost);
+  const double step = 0.25 * map_->resolution();
+  const auto sample = [&](const Pose2& q) {
+    const PoseFault f = validity_->check(q);
+    if (f != PoseFault::kNone && m.first_fault == PoseFault::kNone) m.first_fault = f;
+    m.min_clearance_m = std::min(m.min_clearance_m, validity_->clearance(q.position()));
+    const double s = validity_->slope(q.position());
+    if (std::isfinite(s)) m.max_slope_rad = std::max(m.max_slope_rad, s);
+  };
+  sample(path.front());
+  for (size_t i = 1; i < path.size(); ++i) {
+    const Pose2& a = path[i - 1];
+    const Pose2& b = path[i];
+    const double len = distance(a, b);
+    m.length_m += len;
+    const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
+    const double dyaw = wrapAngle(b.yaw - a.yaw);
+    for (int k = 1; k <= n; ++k) {
+      const double t = static_cast<double>(k) / n;
+      sample({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), wrapAngle(a.yaw + t * dyaw)});
+    }
+  }
+  if (m.first_fault != PoseFault::kNone) m.valid = false;
+  return m;
+}
+
+Path polylineToPath(const std::vector<Eigen::Vector2d>& points, double final_yaw) {
+  Path path;
+  for (size_t i = 0; i < points.size(); ++i) {
+    double yaw = 0.0;
+    if (i + 1 < points.size()) {
+      const Eigen::Vector2d d = points[i + 1] - points[i];
+      yaw = std::atan2(d.y(), d.x());
+    } else if (std::isfinite(final_yaw)) {
+      yaw = final_yaw;
+    } else if (!path.empty()) {
+      yaw = path.back().yaw;
+    }
+    path.push_back({points[i].x(), points[i].y(), yaw});
+  }
+  return path;
+}
+
+}  // namespace terranav
