@@ -1,0 +1,98 @@
+// terranav bench table1: the paper's Table 1 experiment (MPPI with the Slope-Roughness and
+// Slope-Traversability cost functions on the authors' maps and their procedural versions).
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "terranav/core/error.hpp"
+#include "terranav/core/run_info.hpp"
+#include "terranav/navigation/table1.hpp"
+
+namespace terranav::apps {
+
+namespace {
+
+/// The `bench` group, created by the first command that needs it.
+CLI::App* benchGroup(CLI::App& app) {
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    if (sub->get_name() == "bench") return sub;
+  CLI::App* bench = app.add_subcommand("bench", "Experiment and benchmark programs");
+  bench->require_subcommand(1);
+  return bench;
+}
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : ",") + s;
+  return out;
+}
+
+const char* compiledFlags() {
+#if defined(__AVX2__)
+  return "optimised build with AVX2 (-march=native)";
+#elif defined(__OPTIMIZE__)
+  return "optimised build without -march=native";
+#else
+  return "unoptimised build";
+#endif
+}
+
+/// Repository root for scenarios/: $TERRANAV_SOURCE_DIR, else the working directory.
+std::string sourceDirDefault() {
+  const char* env = std::getenv("TERRANAV_SOURCE_DIR");
+  return env && *env ? env : ".";
+}
+
+}  // namespace
+
+void addBenchTable1Command(CLI::App& app) {
+  struct State {
+    Table1Options options;
+    bool no_resume = false;
+    bool no_figures = false;
+  };
+  auto state = std::make_shared<State>();
+  state->options.source_dir = sourceDirDefault();
+  CLI::App* cmd = benchGroup(app)->add_subcommand(
+      "table1", "Reproduce the paper's Table 1: MPPI SR/ST on the authors' and procedural maps");
+  addAuthorsDataOption(*cmd, state->options.authors_data_dir);
+  cmd->add_option(
+         "--maps", state->options.maps,
+         "Map ids, comma separated: " + joined(table1MapIds()) + " (default: all available)")
+      ->delimiter(',');
+  cmd->add_option("--methods", state->options.methods,
+                  "Method ids, comma separated: " + joined(table1MethodIds()) + " (default: all)")
+      ->delimiter(',');
+  cmd->add_option("--tasks", state->options.tasks, "Run only the first N tasks of each map");
+  cmd->add_option("--threads", state->options.threads, "Worker threads (default: all cores)");
+  cmd->add_option("--seed", state->options.seed, "Base seed (per task: deriveSeed)");
+  cmd->add_option("--output", state->options.output_dir, "Output folder")->capture_default_str();
+  cmd->add_option("--source-dir", state->options.source_dir,
+                  "Repository root holding scenarios/ (default: $TERRANAV_SOURCE_DIR or .)");
+  cmd->add_flag("--no-resume", state->no_resume, "Recompute tasks already in <output>/.runs");
+  cmd->add_flag("--no-figures", state->no_figures, "Do not write the PNG figures");
+  cmd->callback([state] {
+    Table1Options o = state->options;
+    o.resume = !state->no_resume;
+    o.figures = !state->no_figures;
+    // The canonical command line of this run, for the table's header.
+    std::vector<std::string> args = {"terranav", "bench", "table1"};
+    if (!o.maps.empty()) args.insert(args.end(), {"--maps", joined(o.maps)});
+    if (!o.methods.empty()) args.insert(args.end(), {"--methods", joined(o.methods)});
+    if (o.tasks > 0) args.insert(args.end(), {"--tasks", std::to_string(o.tasks)});
+    args.insert(args.end(), {"--seed", std::to_string(o.seed), "--output", o.output_dir});
+    std::vector<const char*> argv;
+    for (const auto& a : args) argv.push_back(a.c_str());
+    o.run_info =
+        collectRunInfo(static_cast<int>(argv.size()), argv.data(), o.source_dir, compiledFlags());
+    const Table1Summary s = runTable1(o, std::cerr);
+    std::cout << s.markdown;
+  });
+}
+
+}  // namespace terranav::apps

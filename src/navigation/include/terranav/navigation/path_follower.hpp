@@ -1,0 +1,61 @@
+#pragma once
+// One path-following run under the authors' protocol (authors-experiments/README.md): the
+// kinematic unicycle at dt 0.1 s, the reference = the straight line from the robot's current
+// pose to the goal rebuilt every step, success = within 0.3 m of the goal in at most 1000 steps.
+// Each executed pose is also checked with the shared pose-validity predicate, for safe success.
+
+#include <string>
+#include <vector>
+
+#include "terranav/core/pose.hpp"
+#include "terranav/planners/local/mppi.hpp"
+#include "terranav/robot/pose_validity.hpp"
+#include "terranav/terrain/map_io.hpp"
+
+namespace terranav {
+
+/// Protocol of a run; defaults are the authors' (config_*.xml: step_dt, steps, goal_delta).
+struct FollowOptions {
+  double dt = 0.1;                ///< control period and simulator step, s
+  int max_steps = 1000;           ///< steps before a timeout
+  double goal_tolerance_m = 0.3;  ///< success radius
+  int stuck_window_steps = 200;   ///< no progress of stuck_min_progress_m within this: stuck
+  double stuck_min_progress_m = 0.1;
+  int blocked_steps_to_abort = 30;  ///< consecutive all-collision steps that end the run
+
+  void validate(const std::string& source = "follow") const;
+};
+
+/// How a run ended.
+enum class FollowStatus {
+  kReached,    ///< within the goal tolerance
+  kTimeout,    ///< max_steps used while still making progress
+  kStuck,      ///< no progress over the stuck window (a local minimum)
+  kCollision,  ///< the controller found every sample in collision and stopped the robot
+};
+
+/// Lower-case name ("reached", "timeout", "stuck", "collision").
+const char* toString(FollowStatus status);
+
+/// Everything a run produced.
+struct FollowResult {
+  FollowStatus status = FollowStatus::kTimeout;
+  bool reached = false;
+  bool safe = false;  ///< reached and every executed pose valid
+  Path trajectory;    ///< start and the pose after every step
+  int steps = 0;
+  double path_length_m = 0.0;
+  double sim_time_s = 0.0;
+  double final_distance_m = 0.0;
+  int unsafe_poses = 0;                ///< executed poses failing the validity predicate
+  std::string first_fault;             ///< fault of the first invalid pose ("" if none)
+  int all_collision_steps = 0;         ///< control steps that returned the stop status
+  std::vector<double> control_time_s;  ///< wall time of each control computation
+};
+
+/// Runs one task with a controller. Throws InputError if the start or the goal is off the map
+/// (naming the task id); never throws inside the loop.
+FollowResult followTask(MppiController& controller, const PoseValidity& validity,
+                        const NavTask& task, const FollowOptions& options = {});
+
+}  // namespace terranav

@@ -1,0 +1,109 @@
+#include "terranav/navigation/path_follower.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "terranav/core/error.hpp"
+#include "terranav/sim/kinematic_simulator.hpp"
+
+namespace terranav {
+
+void FollowOptions::validate(const std::string& source) const {
+  TERRANAV_REQUIRE(std::isfinite(dt) && dt > 0.0, source, "dt", "must be positive", toText(dt));
+  TERRANAV_REQUIRE(max_steps > 0, source, "max_steps", "must be positive", toText(max_steps));
+  TERRANAV_REQUIRE(std::isfinite(goal_tolerance_m) && goal_tolerance_m > 0.0, source,
+                   "goal_tolerance_m", "must be positive", toText(goal_tolerance_m));
+  TERRANAV_REQUIRE(stuck_window_steps > 0, source, "stuck_window_steps", "must be positive",
+                   toText(stuck_window_steps));
+  TERRANAV_REQUIRE(blocked_steps_to_abort > 0, source, "blocked_steps_to_abort", "must be positive",
+                   toText(blocked_steps_to_abort));
+}
+
+const char* toString(FollowStatus status) {
+  switch (status) {
+    case FollowStatus::kReached:
+      return "reached";
+    case FollowStatus::kTimeout:
+      return "timeout";
+    case FollowStatus::kStuck:
+      return "stuck";
+    case FollowStatus::kCollision:
+      return "collision";
+  }
+  return "?";
+}
+
+FollowResult followTask(MppiController& controller, const PoseValidity& validity,
+                        const NavTask& task, const FollowOptions& options) {
+  options.validate();
+  const GridGeometry& geometry = validity.map().geometry();
+  const std::string source = "task " + toText(task.id);
+  TERRANAV_REQUIRE(geometry.contains(task.start.position()), source, "start", "is off the map",
+                   toText(task.start.x) + " " + toText(task.start.y));
+  TERRANAV_REQUIRE(geometry.contains(task.goal.position()), source, "goal", "is off the map",
+                   toText(task.goal.x) + " " + toText(task.goal.y));
+
+  FollowResult result;
+  KinematicSimulator sim(DiffDriveModel(controller.params().limits), task.start, options.dt);
+  StuckDetector stuck(options.stuck_window_steps, options.stuck_min_progress_m);
+  result.control_time_s.reserve(static_cast<std::size_t>(options.max_steps));
+  // Reference: the straight line from the current pose to the goal. The authors resample it
+  // every 0.1 m; the distance to that polyline of collinear points is the distance to the line
+  // segment, so the two end points carry the same reference.
+  Path reference(2);
+  int blocked_run = 0;
+  const auto check = [&](const Pose2& pose) {
+    const PoseFault fault = validity.check(pose);
+    if (fault != PoseFault::kNone) {
+      if (result.unsafe_poses == 0) result.first_fault = toString(fault);
+      ++result.unsafe_poses;
+    }
+  };
+  check(sim.pose());
+  FollowStatus status = FollowStatus::kTimeout;
+  double goal_distance = distance(sim.pose(), task.goal);
+  bool ended = false;
+  for (int step = 0; step < options.max_steps; ++step) {
+    if (goal_distance <= options.goal_tolerance_m) {
+      status = FollowStatus::kReached;
+      ended = true;
+      break;
+    }
+    reference[0] = sim.pose();
+    reference[1] = task.goal;
+    reference[1].yaw = std::atan2(task.goal.y - sim.pose().y, task.goal.x - sim.pose().x);
+    const auto t0 = std::chrono::steady_clock::now();
+    const MppiCommand command =
+        controller.computeCommand(sim.pose(), sim.velocity(), reference, task.goal);
+    const auto t1 = std::chrono::steady_clock::now();
+    result.control_time_s.push_back(std::chrono::duration<double>(t1 - t0).count());
+    if (command.status == MppiStatus::kAllCollision) {
+      ++result.all_collision_steps;
+      ++blocked_run;
+    } else {
+      blocked_run = 0;
+    }
+    sim.step(command.twist);
+    check(sim.pose());
+    goal_distance = distance(sim.pose(), task.goal);
+    stuck.update(goal_distance);
+    if (blocked_run >= options.blocked_steps_to_abort) {
+      status = FollowStatus::kCollision;
+      ended = true;
+      break;
+    }
+  }
+  if (!ended && goal_distance <= options.goal_tolerance_m) status = FollowStatus::kReached;
+  if (status == FollowStatus::kTimeout && stuck.stuck()) status = FollowStatus::kStuck;
+  result.status = status;
+  result.reached = status == FollowStatus::kReached;
+  result.safe = result.reached && result.unsafe_poses == 0;
+  result.trajectory = sim.trajectory();
+  result.steps = sim.steps();
+  result.sim_time_s = sim.time();
+  result.path_length_m = pathLength(result.trajectory);
+  result.final_distance_m = goal_distance;
+  return result;
+}
+
+}  // namespace terranav
