@@ -58,14 +58,13 @@ Colormap Colormap::byName(const std::string& name) {
   // Anchors picked by hand; each sequential map rises (or, for "paper", falls) in luminance
   // from one anchor to the next, which the tests check.
   if (name == "terrain") {
-    // Deep blue-teal lowlands, green, khaki, tan, near-white summits.
-    return {name, evenly({{0.13, 0.19, 0.42},
-                          {0.09, 0.40, 0.50},
-                          {0.30, 0.58, 0.33},
-                          {0.66, 0.70, 0.38},
-                          {0.82, 0.74, 0.56},
-                          {0.90, 0.86, 0.76},
-                          {0.98, 0.97, 0.95}})};
+    // Hypsometric tints: green lowlands, olive, sand, light tan, near-white summits.
+    return {name, evenly({{0.24, 0.47, 0.36},
+                          {0.45, 0.62, 0.36},
+                          {0.72, 0.73, 0.44},
+                          {0.86, 0.79, 0.58},
+                          {0.93, 0.89, 0.81},
+                          {0.99, 0.98, 0.96}})};
   }
   if (name == "heat") {
     // Near-black violet through red and orange to pale yellow (slope, roughness, distances).

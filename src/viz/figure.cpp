@@ -71,6 +71,8 @@ struct Figure::Impl {
   cairo_t* cr = nullptr;
   std::vector<LegendEntry> legend;
   bool legend_drawn = false;
+  // Pixel positions of drawn markers and polyline vertices: the legend goes where fewest are.
+  std::vector<Eigen::Vector2d> occupied;
 
   ~Impl() {
     if (cr) cairo_destroy(cr);
@@ -171,8 +173,34 @@ struct Figure::Impl {
     for (const auto& e : legend) label_w = std::max(label_w, textWidth(e.label));
     const double box_w = pad + symbol_w + pad + label_w + pad;
     const double box_h = pad + row * legend.size() + pad * 0.5;
-    const double x0 = plot.x0 + plot.width - box_w - px(8.0);
-    const double y0 = plot.y0 + px(8.0);
+    // Candidate places inside the plot, in order of preference: the corners, then the middle
+    // of the top and bottom edges; the first with the fewest markers and path points wins.
+    const double inset = px(8.0);
+    const double left = plot.x0 + inset;
+    const double right = plot.x0 + plot.width - box_w - inset;
+    const double centre = plot.x0 + (plot.width - box_w) / 2;
+    const double top = plot.y0 + inset;
+    const double bottom = plot.y0 + plot.height - box_h - inset;
+    const double candidates[][2] = {{right, top},   {left, top},   {right, bottom},
+                                    {left, bottom}, {centre, top}, {centre, bottom}};
+    double x0 = right;
+    double y0 = top;
+    long best = -1;
+    const double margin = px(6.0);
+    for (const auto& c : candidates) {
+      long count = 0;
+      for (const auto& p : occupied) {
+        if (p.x() > c[0] - margin && p.x() < c[0] + box_w + margin && p.y() > c[1] - margin &&
+            p.y() < c[1] + box_h + margin) {
+          ++count;
+        }
+      }
+      if (best < 0 || count < best) {
+        best = count;
+        x0 = c[0];
+        y0 = c[1];
+      }
+    }
     cairo_save(cr);
     cairo_rectangle(cr, x0, y0, box_w, box_h);
     cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.85);
@@ -420,6 +448,7 @@ void Figure::drawMask(const MaskLayer& mask, std::uint8_t value, const Rgba& col
 
 void Figure::drawMarker(const Eigen::Vector2d& point, const MarkerStyle& style) {
   const Eigen::Vector2d p = worldToPixel(point);
+  impl_->occupied.push_back(p);
   cairo_save(impl_->cr);
   cairo_set_dash(impl_->cr, nullptr, 0, 0.0);
   impl_->drawMarkerAt(p.x(), p.y(), style);
@@ -441,6 +470,15 @@ void Figure::drawPolyline(const std::vector<Eigen::Vector2d>& points, const Line
       continue;
     }
     const Eigen::Vector2d p = worldToPixel(q);
+    // Remember the line every few pixels so long straight segments count for the legend.
+    if (started && !f.occupied.empty()) {
+      const Eigen::Vector2d from = f.occupied.back();
+      const int steps = static_cast<int>((p - from).norm() / f.px(10.0));
+      for (int k = 1; k <= steps && steps < 10000; ++k) {
+        f.occupied.push_back(from + (p - from) * (static_cast<double>(k) / (steps + 1)));
+      }
+    }
+    f.occupied.push_back(p);
     if (started) {
       cairo_line_to(f.cr, p.x(), p.y());
     } else {
@@ -530,7 +568,7 @@ void Figure::drawAxes(const std::string& x_label, const std::string& y_label) {
     cairo_stroke(cr);
     f.text(formatTick(v, x_step), x, y + tick + f.px(4.0), 0.5, 0.0);
   }
-  const int target_y = std::max(2, static_cast<int>(f.plot.height / f.px(90.0)));
+  const int target_y = std::max(2, static_cast<int>(f.plot.height / f.px(75.0)));
   const auto ys = niceTicks(g.origin.y(), g.maxCorner().y(), target_y);
   const double y_step = ys.size() > 1 ? ys[1] - ys[0] : g.lengthY();
   double max_label = 0.0;

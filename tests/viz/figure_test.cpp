@@ -238,9 +238,10 @@ TEST(HillshadeTest, FlatIsOneAndSlopesFacingTheLightAreBrighter) {
   EXPECT_GT(r_east(5, 5), 1.0);
   EXPECT_LT(r_west(5, 5), 1.0);
   // Closed form for z = 0.5 x, light at azimuth 315, altitude 45: n = (-0.5, 0, 1)/|.|,
-  // l = (-0.5, 0.5, 0.7071); shade = (0.25 + 0.7071) / 1.1180; factor = 1 + 0.6 (shade/0.7071 - 1).
+  // l = (-0.5, 0.5, 0.7071); shade = (0.25 + 0.7071) / 1.1180; factor = 1 + strength (shade/0.7071
+  // - 1).
   const double shade = (0.25 + std::sqrt(0.5)) / std::sqrt(1.25);
-  EXPECT_NEAR(r_east(5, 5), 1.0 + 0.6 * (shade / std::sqrt(0.5) - 1.0), 1e-5);
+  EXPECT_NEAR(r_east(5, 5), 1.0 + params.strength * (shade / std::sqrt(0.5) - 1.0), 1e-5);
   // Unknown cells stay unknown, and their neighbours still get a finite shade.
   flat(3, 3) = std::numeric_limits<float>::quiet_NaN();
   const Eigen::MatrixXf r_hole = reliefShading(flat, res, params);

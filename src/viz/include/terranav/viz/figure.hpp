@@ -39,7 +39,7 @@ struct HillshadeParams {
   double azimuth_deg = 315.0;  ///< light direction, clockwise from north (+y); 315 = north-west
   double altitude_deg = 45.0;  ///< light elevation above the horizon
   double z_factor = 1.0;       ///< vertical exaggeration
-  double strength = 0.6;       ///< 0 = no shading, 1 = full Lambertian contrast
+  double strength = 0.5;       ///< 0 = no shading, 1 = full Lambertian contrast
 };
 
 /// Relief factor per cell, multiplied into colours: Lambertian shade n.l of the surface normal

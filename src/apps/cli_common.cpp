@@ -1,0 +1,100 @@
+#include "cli_common.hpp"
+
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+
+#include "terranav/core/error.hpp"
+
+namespace terranav::apps {
+
+CLI::Option* addInputArgument(CLI::App& command, std::string& path) {
+  return command
+      .add_option("MAP_OR_SCENARIO", path,
+                  "Scenario (.yaml) or elevation map (.xml authors' format, .asc, .png + .yaml)")
+      ->required();
+}
+
+CLI::Option* addAuthorsDataOption(CLI::App& command, std::string& dir) {
+  dir = defaultAuthorsDataDir();
+  return command
+      .add_option("--authors-data", dir,
+                  "Folder of the reference paper's experiment data (holds data/ and results/); "
+                  "default: $TERRANAV_AUTHORS_DATA or ../shared/reference/authors-experiments")
+      ->type_name("DIR");
+}
+
+Scenario loadInput(const std::string& path, const std::string& authors_data_dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  TERRANAV_REQUIRE(fs::exists(path, ec), path, "MAP_OR_SCENARIO", "file not found", path);
+  TERRANAV_REQUIRE(!fs::is_directory(path, ec), path, "MAP_OR_SCENARIO",
+                   "is a folder; expected a scenario or map file", path);
+  ScenarioContext context;
+  context.authors_data_dir = authors_data_dir;
+  return loadMapOrScenario(path, context);
+}
+
+std::string displayName(const Scenario& scenario, const std::string& path) {
+  if (!scenario.name.empty()) return scenario.name;
+  return std::filesystem::path(path).filename().string();
+}
+
+std::string oneLine(const std::string& message) {
+  std::string out;
+  out.reserve(message.size());
+  for (std::size_t i = 0; i < message.size(); ++i) {
+    const char c = message[i];
+    if (c == '\r') continue;
+    if (c == '\n') {
+      // Drop trailing newlines; join inner ones.
+      if (message.find_first_not_of("\r\n", i) != std::string::npos) out += "; ";
+      while (i + 1 < message.size() && (message[i + 1] == '\n' || message[i + 1] == '\r')) ++i;
+      continue;
+    }
+    out += c;
+  }
+  return out;
+}
+
+void printError(const std::string& message) {
+  std::cerr << "terranav: " << oneLine(message) << std::endl;
+}
+
+int runApp(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help and friends: print and exit 0
+  } catch (const CLI::ParseError& e) {
+    printError(std::string(e.what()) + " (see --help)");
+    return kExitInputError;
+  } catch (const InputError& e) {
+    printError(e.what());
+    return kExitInputError;
+  } catch (const std::exception& e) {
+    printError(e.what());
+    return kExitInputError;
+  }
+  return 0;
+}
+
+ProgressPrinter::ProgressPrinter(std::ostream& out, std::string label, long total)
+    : out_(out),
+      label_(std::move(label)),
+      total_(total),
+      start_(std::chrono::steady_clock::now()) {}
+
+void ProgressPrinter::update(long done) {
+  if (total_ <= 0 || done <= last_printed_) return;
+  if (done * 10 < next_tenth_ * total_) return;
+  last_printed_ = done;
+  while (next_tenth_ <= 10 && done * 10 >= next_tenth_ * total_) ++next_tenth_;
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  out_ << label_ << ": " << done << "/" << total_ << " (" << std::fixed << std::setprecision(1)
+       << elapsed << " s)" << std::endl;
+  out_.unsetf(std::ios::floatfield);
+}
+
+}  // namespace terranav::apps

@@ -1,0 +1,57 @@
+#pragma once
+// Helpers shared by the subcommands: common options, input loading, the error policy
+// (one line "terranav: <message>" on stderr, exit code 2) and progress printing.
+
+#include <chrono>
+#include <iosfwd>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "terranav/terrain/scenario.hpp"
+
+namespace terranav::apps {
+
+/// Exit code for bad input, bad options and failed file operations.
+constexpr int kExitInputError = 2;
+
+/// Adds the positional MAP_OR_SCENARIO argument (a .yaml scenario or a .xml/.asc/.png map).
+CLI::Option* addInputArgument(CLI::App& command, std::string& path);
+
+/// Adds --authors-data DIR, defaulting to defaultAuthorsDataDir() (may be empty).
+CLI::Option* addAuthorsDataOption(CLI::App& command, std::string& dir);
+
+/// Loads a scenario or a bare map; throws InputError naming the file when it is missing.
+Scenario loadInput(const std::string& path, const std::string& authors_data_dir);
+
+/// A display name for a loaded input: the scenario name, else the file name without folder.
+std::string displayName(const Scenario& scenario, const std::string& path);
+
+/// Collapses a message to one line (newlines become "; ").
+std::string oneLine(const std::string& message);
+
+/// Prints "terranav: <message>" as one line on stderr.
+void printError(const std::string& message);
+
+/// Parses and runs the app with the error policy above; returns the process exit code.
+int runApp(CLI::App& app, int argc, char** argv);
+
+/// Prints "<label>: k/n" on a stream each time another tenth of the work is done (and at the
+/// end), for long loops such as benchmark trials.
+class ProgressPrinter {
+ public:
+  /// `total` items; nothing is printed when total <= 0.
+  ProgressPrinter(std::ostream& out, std::string label, long total);
+  /// Reports that `done` items are finished (monotone).
+  void update(long done);
+
+ private:
+  std::ostream& out_;
+  std::string label_;
+  long total_;
+  long next_tenth_ = 1;
+  long last_printed_ = 0;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace terranav::apps

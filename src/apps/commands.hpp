@@ -1,0 +1,18 @@
+#pragma once
+// Subcommands of the terranav program. Each lives in its own <name>_command.cpp and registers
+// itself on the main App through one function here (called from main.cpp).
+
+#include <CLI/CLI.hpp>
+
+namespace terranav::apps {
+
+/// `terranav render`: elevation figure with hillshade, overlays, colour bar and axes.
+void addRenderCommand(CLI::App& app);
+/// `terranav analyze`: terrain analysis summary, optional export of every layer.
+void addAnalyzeCommand(CLI::App& app);
+/// `terranav follow`: one task with the MPPI path follower, rendered.
+void addFollowCommand(CLI::App& app);
+/// `terranav bench table1`: the paper's Table 1 experiment.
+void addBenchTable1Command(CLI::App& app);
+
+}  // namespace terranav::apps

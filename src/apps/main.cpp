@@ -1,0 +1,16 @@
+// terranav: command-line entry point. Subcommands register in commands.hpp.
+
+#include <CLI/CLI.hpp>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Navigation over uneven terrain on 2.5D elevation maps.", "terranav"};
+  app.require_subcommand(1);
+  terranav::apps::addRenderCommand(app);
+  terranav::apps::addAnalyzeCommand(app);
+  terranav::apps::addFollowCommand(app);
+  terranav::apps::addBenchTable1Command(app);
+  return terranav::apps::runApp(app, argc, argv);
+}

@@ -1,0 +1,39 @@
+#pragma once
+// Ready-made map figures on top of Figure: a layer with colour map, optional hillshade, colour
+// bar, axes and title, plus the overlays the experiments use (task start/goal markers, paths).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "terranav/terrain/elevation_map.hpp"
+#include "terranav/terrain/map_io.hpp"
+#include "terranav/viz/figure.hpp"
+
+namespace terranav::viz {
+
+/// What a layer figure shows and how.
+struct LayerFigureSpec {
+  std::string title;                 ///< drawn above the plot when not empty
+  std::string colour_bar_label;      ///< e.g. "elevation [m]"; no colour bar when empty
+  std::string colormap = "terrain";  ///< a Colormap::names() entry
+  std::optional<ValueRange> range;   ///< colour range; default: the layer's finite range
+  int width_px = 900;
+};
+
+/// A figure of one layer: colour map (times `relief` when given), colour bar, axes, title.
+Figure layerFigure(const Eigen::MatrixXf& layer, const GridGeometry& geometry,
+                   const LayerFigureSpec& spec, const Eigen::MatrixXf* relief = nullptr);
+
+/// The elevation of a map with hillshade (light from the north-west), colour bar in metres.
+Figure elevationFigure(const ElevationMap& map, const LayerFigureSpec& spec,
+                       const HillshadeParams& hillshade = {});
+
+/// Marker style of task starts (green) and goals (red), as in the paper's Fig. 1.
+MarkerStyle startMarkerStyle();
+MarkerStyle goalMarkerStyle();
+
+/// Draws the start and goal markers of tasks (goals over starts) and adds two legend entries.
+void drawTasks(Figure& figure, const std::vector<NavTask>& tasks);
+
+}  // namespace terranav::viz

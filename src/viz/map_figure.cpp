@@ -1,0 +1,44 @@
+#include "terranav/viz/map_figure.hpp"
+
+namespace terranav::viz {
+
+Figure layerFigure(const Eigen::MatrixXf& layer, const GridGeometry& geometry,
+                   const LayerFigureSpec& spec, const Eigen::MatrixXf* relief) {
+  FigureOptions options;
+  options.width_px = spec.width_px;
+  options.colour_bar = !spec.colour_bar_label.empty();
+  options.title_space = !spec.title.empty();
+  Figure figure(geometry, options);
+  const Colormap colormap = Colormap::byName(spec.colormap);
+  const ValueRange range = spec.range ? *spec.range : finiteRange(layer);
+  figure.drawLayer(layer, colormap, range, relief);
+  figure.drawAxes();
+  if (options.colour_bar) figure.drawColorBar(colormap, range, spec.colour_bar_label);
+  if (options.title_space) figure.drawTitle(spec.title);
+  return figure;
+}
+
+Figure elevationFigure(const ElevationMap& map, const LayerFigureSpec& spec,
+                       const HillshadeParams& hillshade) {
+  const Eigen::MatrixXf relief = reliefShading(map.elevation(), map.resolution(), hillshade);
+  return layerFigure(map.elevation(), map.geometry(), spec, &relief);
+}
+
+MarkerStyle startMarkerStyle() {
+  return {MarkerShape::kCircle, {0.0, 0.55, 0.0, 1.0}, {0.0, 0.0, 0.0, 1.0}, 8.0, 1.3};
+}
+
+MarkerStyle goalMarkerStyle() {
+  return {MarkerShape::kCircle, {0.95, 0.05, 0.05, 1.0}, {0.0, 0.0, 0.0, 1.0}, 8.0, 1.3};
+}
+
+void drawTasks(Figure& figure, const std::vector<NavTask>& tasks) {
+  const MarkerStyle start = startMarkerStyle();
+  const MarkerStyle goal = goalMarkerStyle();
+  for (const auto& task : tasks) figure.drawMarker(task.start.position(), start);
+  for (const auto& task : tasks) figure.drawMarker(task.goal.position(), goal);
+  figure.addLegendEntry("start", start);
+  figure.addLegendEntry("goal", goal);
+}
+
+}  // namespace terranav::viz
