@@ -11,7 +11,7 @@ namespace terranav {
 /// Integrates commands with the shared diff-drive model and records the trajectory.
 class KinematicSimulator {
  public:
-  /// Starts at `start` at rest; dt must be positive (InputError otherwise).
+  /// Starts at `start` at rest (copies the model); dt must be positive (InputError otherwise).
   KinematicSimulator(const DiffDriveModel& model, const Pose2& start, double dt = 0.1);
 
   /// Applies one command for dt (clamped to the velocity and acceleration limits).
@@ -25,7 +25,7 @@ class KinematicSimulator {
   const Path& trajectory() const { return trajectory_; }
 
  private:
-  const DiffDriveModel& model_;
+  DiffDriveModel model_;
   double dt_;
   Pose2 pose_;
   Twist velocity_;
