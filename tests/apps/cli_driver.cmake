@@ -1,0 +1,264 @@
+# Runs one command-line test case of the terranav program (cmake -P).
+# Inputs: TERRANAV (the binary), CASE (the case name), WORK_DIR (a fresh folder for its files).
+cmake_minimum_required(VERSION 3.22)
+
+foreach(_var TERRANAV CASE WORK_DIR)
+  if(NOT DEFINED ${_var})
+    message(FATAL_ERROR "cli_driver.cmake needs -D${_var}=...")
+  endif()
+endforeach()
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+
+# run(<expected exit code> args...): runs terranav in WORK_DIR; sets RUN_OUT and RUN_ERR.
+function(run expected)
+  execute_process(COMMAND "${TERRANAV}" ${ARGN}
+                  WORKING_DIRECTORY "${WORK_DIR}"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT "${rc}" STREQUAL "${expected}")
+    message(FATAL_ERROR "terranav ${ARGN}: exit code ${rc}, expected ${expected}\n"
+                        "stdout:\n${out}\nstderr:\n${err}")
+  endif()
+  set(RUN_OUT "${out}" PARENT_SCOPE)
+  set(RUN_ERR "${err}" PARENT_SCOPE)
+endfunction()
+
+# expect_one_error_line(<substring>...): stderr is one line "terranav: ..." containing each.
+function(expect_one_error_line)
+  string(REGEX REPLACE "\n$" "" err "${RUN_ERR}")
+  if(err STREQUAL "")
+    message(FATAL_ERROR "expected an error line on stderr, got nothing")
+  endif()
+  string(FIND "${err}" "\n" newline)
+  if(NOT newline EQUAL -1)
+    message(FATAL_ERROR "expected one line on stderr, got:\n${RUN_ERR}")
+  endif()
+  if(NOT err MATCHES "^terranav: ")
+    message(FATAL_ERROR "stderr does not start with 'terranav: ': ${err}")
+  endif()
+  foreach(part ${ARGN})
+    string(FIND "${err}" "${part}" at)
+    if(at EQUAL -1)
+      message(FATAL_ERROR "stderr does not name '${part}': ${err}")
+    endif()
+  endforeach()
+endfunction()
+
+# expect_png(<file> <min size in bytes>): the file exists, has the PNG signature and some size.
+function(expect_png file min_bytes)
+  if(NOT EXISTS "${file}")
+    message(FATAL_ERROR "missing ${file}")
+  endif()
+  file(READ "${file}" signature LIMIT 8 HEX)
+  if(NOT signature STREQUAL "89504e470d0a1a0a")
+    message(FATAL_ERROR "${file} is not a PNG (signature ${signature})")
+  endif()
+  file(SIZE "${file}" bytes)
+  if(bytes LESS min_bytes)
+    message(FATAL_ERROR "${file} has only ${bytes} bytes")
+  endif()
+endfunction()
+
+# An asymmetric 8 x 6 cell map (0.5 m cells, x in [0, 4], y in [0, 3]) with a 0.6 m block in
+# its north-east corner and one unknown cell.
+set(MAP "${WORK_DIR}/small.asc")
+file(WRITE "${MAP}" "ncols 8
+nrows 6
+xllcorner 0.0
+yllcorner 0.0
+cellsize 0.5
+NODATA_value -9999
+0 0 0 0 0 0 0.6 0.6
+0 0 0 0 0 0 0.6 0.6
+0 0 0.05 0.1 0 0 0 0
+0 0 0.1 0.2 0.1 0 0 0
+0 0 0.05 0.1 0 0 0 -9999
+0 0 0 0 0 0 0 0
+")
+
+if(CASE STREQUAL "help")
+  run(0 --help)
+  foreach(word Usage render analyze)
+    string(FIND "${RUN_OUT}" "${word}" at)
+    if(at EQUAL -1)
+      message(FATAL_ERROR "terranav --help does not mention ${word}:\n${RUN_OUT}")
+    endif()
+  endforeach()
+  # Every subcommand listed in the main help (and their own subcommands, such as
+  # `bench table1`) answers --help with its own usage and exit code 0.
+  set(count 0)
+  set(todo ".")
+  while(todo)
+    list(POP_FRONT todo prefix)
+    string(REPLACE "." ";" words "${prefix}")
+    list(FILTER words EXCLUDE REGEX "^$")
+    run(0 ${words} --help)
+    if(NOT RUN_OUT MATCHES "Subcommands:\n")
+      continue()
+    endif()
+    string(REGEX REPLACE ".*Subcommands:\n" "" listing "${RUN_OUT}")
+    string(REPLACE "\n" ";" lines "${listing}")
+    foreach(line IN LISTS lines)
+      # Subcommand lines are indented by two spaces; wrapped descriptions by many more.
+      if(NOT line MATCHES "^  ([a-z][a-z0-9_-]*)( |$)")
+        continue()
+      endif()
+      set(name "${CMAKE_MATCH_1}")
+      set(command ${words} ${name})
+      run(0 ${command} --help)
+      list(JOIN command " " shown)
+      string(FIND "${RUN_OUT}" "terranav ${shown}" usage_at)
+      if(usage_at EQUAL -1)
+        message(FATAL_ERROR "terranav ${shown} --help is not its own help:\n${RUN_OUT}")
+      endif()
+      message(STATUS "checked terranav ${shown} --help")
+      math(EXPR count "${count} + 1")
+      list(APPEND todo "${prefix}.${name}")
+    endforeach()
+  endwhile()
+  run(0 --help)
+  if(count LESS 2)
+    message(FATAL_ERROR "found only ${count} subcommands in:\n${RUN_OUT}")
+  endif()
+  run(0 render --help)
+  foreach(option --output --untraversable --tasks --task --path --title --width)
+    string(FIND "${RUN_OUT}" "${option}" at)
+    if(at EQUAL -1)
+      message(FATAL_ERROR "render --help lacks ${option}")
+    endif()
+  endforeach()
+  run(0 analyze --help)
+  foreach(option --export --radius --delta --lambda --alpha)
+    string(FIND "${RUN_OUT}" "${option}" at)
+    if(at EQUAL -1)
+      message(FATAL_ERROR "analyze --help lacks ${option}")
+    endif()
+  endforeach()
+  # No subcommand is an error.
+  run(2)
+  expect_one_error_line("subcommand")
+
+elseif(CASE STREQUAL "render_map")
+  run(0 render "${MAP}" -o "${WORK_DIR}/out/small.png" --width 400 --untraversable)
+  expect_png("${WORK_DIR}/out/small.png" 2000)
+  string(FIND "${RUN_OUT}" "400 x" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "render did not report the figure size: ${RUN_OUT}")
+  endif()
+
+elseif(CASE STREQUAL "render_scenario_overlays")
+  file(WRITE "${WORK_DIR}/tiny.yaml" "name: tiny
+description: a small cone with two tasks
+terrain:
+  size: [4.0, 3.0]
+  resolution: 0.1
+  primitives:
+    - {type: cone, center: [0.0, 0.0], base_diameter: 2.0, top_diameter: 0.5, height: 0.5}
+tasks:
+  list:
+    - {start: [-1.5, -1.0], goal: [1.5, 1.0]}
+    - {start: [-1.5, 1.0], goal: [1.5, -1.0]}
+")
+  file(WRITE "${WORK_DIR}/a.csv" "x,y,yaw\n-1.5,-1.0,0\n0,-1.3,0.3\n1.5,1.0,0.8\n")
+  file(WRITE "${WORK_DIR}/b.csv" "t,x,y\n0,-1.5,1.0\n1,0,1.3\n2,1.5,-1.0\n")
+  run(0 render tiny.yaml -o tiny.png --tasks --path a.csv b.csv --title "two paths")
+  expect_png("${WORK_DIR}/tiny.png" 5000)
+  string(FIND "${RUN_OUT}" "2 task(s), 2 path(s)" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "render did not report tasks and paths: ${RUN_OUT}")
+  endif()
+  run(0 render tiny.yaml -o one.png --task 1)
+  expect_png("${WORK_DIR}/one.png" 5000)
+  run(2 render tiny.yaml -o none.png --task 7)
+  expect_one_error_line("tiny.yaml" "--task" "7")
+  run(2 render small.asc -o none.png --tasks)
+  expect_one_error_line("small.asc" "no tasks")
+
+elseif(CASE STREQUAL "analyze_export")
+  run(0 analyze "${MAP}" --export "${WORK_DIR}/layers" --radius 0.5 --delta 0.5 --lambda 4
+      --alpha 0.5 --width 400)
+  foreach(word "8 x 6 cells" "4.00 m x 3.00 m" "resolution" "-0.000 .. 0.600 m" "known"
+          "97.9 %" "traversable" "slope" "p50" "p90" "p99" "max" "roughness" "step height"
+          "analysis time")
+    string(FIND "${RUN_OUT}" "${word}" at)
+    if(at EQUAL -1)
+      string(FIND "${RUN_OUT}" "0.000 .. 0.600 m" at2)
+      if(NOT (word STREQUAL "-0.000 .. 0.600 m" AND NOT at2 EQUAL -1))
+        message(FATAL_ERROR "analyze summary lacks '${word}':\n${RUN_OUT}")
+      endif()
+    endif()
+  endforeach()
+  foreach(layer elevation slope_rad roughness_m sock_score traversability traversable
+          distance_to_untraversable_m step_height_m)
+    expect_png("${WORK_DIR}/layers/${layer}.png" 2000)
+    if(NOT EXISTS "${WORK_DIR}/layers/${layer}.asc")
+      message(FATAL_ERROR "missing ${layer}.asc")
+    endif()
+    file(STRINGS "${WORK_DIR}/layers/${layer}.asc" header LIMIT_COUNT 2)
+    if(NOT header MATCHES "ncols +8" OR NOT header MATCHES "nrows +6")
+      message(FATAL_ERROR "${layer}.asc has an unexpected header: ${header}")
+    endif()
+  endforeach()
+  # The exported elevation reads back with the map's heights: the north-east block is 0.6 m.
+  file(STRINGS "${WORK_DIR}/layers/elevation.asc" rows)
+  list(LENGTH rows row_count)
+  if(NOT row_count EQUAL 12)
+    message(FATAL_ERROR "elevation.asc has ${row_count} lines, expected 6 header + 6 rows")
+  endif()
+  list(GET rows 6 north)
+  if(NOT north MATCHES "0\\.6[0-9]* +0\\.6[0-9]* *$")
+    message(FATAL_ERROR "elevation.asc first data row (north) is '${north}'")
+  endif()
+  run(2 analyze "${MAP}" --radius -1)
+  expect_one_error_line("radius" "-1")
+
+elseif(CASE STREQUAL "error_missing_file")
+  run(2 render "${WORK_DIR}/does_not_exist.asc" -o x.png)
+  expect_one_error_line("does_not_exist.asc")
+  run(2 analyze "${WORK_DIR}/does_not_exist.yaml")
+  expect_one_error_line("does_not_exist.yaml")
+
+elseif(CASE STREQUAL "error_malformed_map")
+  file(WRITE "${WORK_DIR}/broken.asc" "ncols 3\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 0.1\n1 2 3\n4 five 6\n")
+  run(2 render broken.asc -o x.png)
+  expect_one_error_line("broken.asc")
+  run(2 analyze broken.asc)
+  expect_one_error_line("broken.asc")
+  file(WRITE "${WORK_DIR}/broken.xml" "<map><resolution>0.05</resolution><width>")
+  run(2 analyze broken.xml)
+  expect_one_error_line("broken.xml")
+  if(EXISTS "${WORK_DIR}/x.png")
+    message(FATAL_ERROR "a failed render left x.png behind")
+  endif()
+
+elseif(CASE STREQUAL "error_unknown_option")
+  run(2 render "${MAP}" -o x.png --no-such-option)
+  expect_one_error_line("--no-such-option")
+  run(2 analyze "${MAP}" --radius notanumber)
+  expect_one_error_line("notanumber")
+  run(2 render "${MAP}")
+  expect_one_error_line("--output")
+
+elseif(CASE STREQUAL "error_scenario_unknown_key")
+  file(WRITE "${WORK_DIR}/bad.yaml" "name: bad
+terrain:
+  size: [2.0, 2.0]
+  resolution: 0.1
+  bogus_key: 3
+")
+  run(2 render bad.yaml -o x.png)
+  expect_one_error_line("bad.yaml" "bogus_key")
+  run(2 analyze bad.yaml)
+  expect_one_error_line("bad.yaml" "bogus_key")
+
+elseif(CASE STREQUAL "error_bad_path_csv")
+  file(WRITE "${WORK_DIR}/bad.csv" "x,y\n0,0\n1,oops\n")
+  run(2 render "${MAP}" -o x.png --path bad.csv)
+  expect_one_error_line("bad.csv" "line 3" "oops")
+  file(WRITE "${WORK_DIR}/noheader.csv" "0,0\n1,1\n")
+  run(2 render "${MAP}" -o x.png --path noheader.csv)
+  expect_one_error_line("noheader.csv" "header")
+
+else()
+  message(FATAL_ERROR "unknown CASE ${CASE}")
+endif()
