@@ -41,6 +41,24 @@ void requireLayerMatchesGeometry(const ElevationMap& map, const char* source) {
                    toText(map.elevation().rows()) + "x" + toText(map.elevation().cols()));
 }
 
+// atan(x) for x >= 0 without a library call or a branch, so the loops that use it vectorise:
+// atan(x) = pi/4 + atan((x - 1) / (x + 1)), the argument in [-1, 1), where the
+// Abramowitz-Stegun 4.4.49 polynomial holds (|error| <= 2e-8 rad).
+template <typename T>
+T atanNonNegative(const T& x) {
+  const T t = (x - 1.0) / (x + 1.0);
+  const T t2 = t * t;
+  T p = 0.0028662257 * t2 - 0.0161657367;
+  p = p * t2 + 0.0429096138;
+  p = p * t2 - 0.0752896400;
+  p = p * t2 + 0.1065626393;
+  p = p * t2 - 0.1420889944;
+  p = p * t2 + 0.1999355085;
+  p = p * t2 - 0.3333314528;
+  p = p * t2 + 1.0;
+  return 0.78539816339744830962 + t * p;
+}
+
 // Sums over the cells of one disk, coordinates u = ix' - ix, v = iy' - iy in cells.
 struct DiskMoments {
   double n = 0, su = 0, sv = 0, suu = 0, suv = 0, svv = 0, sz = 0, suz = 0, svz = 0, szz = 0;
@@ -67,103 +85,133 @@ bool fitFromMoments(const DiskMoments& m, double resolution, double& slope_rad,
   // Paper, Slope-Roughness: slope = arccos(1 / sqrt(a^2 + b^2 + 1)) = atan(|(a, b)|) with a, b
   // per metre; sigma^2 = 1/|B| sum (a x + b y + c - z)^2 / (a^2 + b^2 + 1).
   const double g2 = (a * a + b * b) / (resolution * resolution);
-  slope_rad = std::atan(std::sqrt(g2));
+  slope_rad = atanNonNegative(std::sqrt(g2));
   roughness_m = std::sqrt(sse * inv_n / (1.0 + g2));
   return true;
 }
 
-// Per-row prefix sums (row iy at offset iy * (nx + 1), entry 0 is 0) of the moments of the known
-// cells; z is offset by z_ref so the z^2 sums stay small.
-struct RowPrefixSums {
-  int nx = 0, ny = 0;
-  std::vector<double> z, xz, zz;  // z, ix z, z^2
-  std::vector<double> n, x, xx;   // known count, ix, ix^2 (only with known_moments)
-  std::vector<int> unknown;       // unknown count (only when the map has unknown cells)
-  bool known_moments = false;
-  bool has_unknown = false;
-
-  void build(const Eigen::MatrixXf& elevation, double z_ref, bool with_unknown,
-             bool with_known_moments) {
-    nx = static_cast<int>(elevation.rows());
-    ny = static_cast<int>(elevation.cols());
-    has_unknown = with_unknown;
-    known_moments = with_known_moments;
-    const std::size_t size = static_cast<std::size_t>(nx + 1) * ny;
-    z.assign(size, 0.0);
-    xz.assign(size, 0.0);
-    zz.assign(size, 0.0);
-    n.assign(known_moments ? size : 0, 0.0);
-    x.assign(known_moments ? size : 0, 0.0);
-    xx.assign(known_moments ? size : 0, 0.0);
-    unknown.assign(has_unknown ? size : 0, 0);
-    for (int iy = 0; iy < ny; ++iy) {
-      const float* row = elevation.data() + static_cast<std::size_t>(iy) * nx;
-      const std::size_t base = static_cast<std::size_t>(iy) * (nx + 1);
-      double sz = 0, sxz = 0, szz = 0, sn = 0, sx = 0, sxx = 0;
-      int su = 0;
-      for (int ix = 0; ix < nx; ++ix) {
-        const float value = row[ix];
-        if (std::isnan(value)) {
-          ++su;
-        } else {
-          const double dz = static_cast<double>(value) - z_ref;
-          sz += dz;
-          sxz += ix * dz;
-          szz += dz * dz;
-          sn += 1.0;
-          sx += ix;
-          sxx += static_cast<double>(ix) * ix;
-        }
-        const std::size_t k = base + ix + 1;
-        z[k] = sz;
-        xz[k] = sxz;
-        zz[k] = szz;
-        if (known_moments) {
-          n[k] = sn;
-          x[k] = sx;
-          xx[k] = sxx;
-        }
-        if (has_unknown) unknown[k] = su;
-      }
+// Per-row prefix sums of the moments of the known cells, kept for the 2r + 1 rows that one output
+// row's disks cover (a ring indexed by row % slots). Entry k of a row is the sum over cells
+// [0, k); each row is padded with r entries either side (0 on the left, the row total on the
+// right), so a segment [ix - w, ix + w] clipped to the map is always P[ix + w + 1] - P[ix - w].
+// z is offset by z_ref so the z^2 sums stay small.
+class RowPrefixRing {
+ public:
+  RowPrefixRing(const Eigen::MatrixXf& elevation, int slots, int pad, double z_ref,
+                bool has_unknown, bool known_moments)
+      : elevation_(elevation),
+        nx_(static_cast<int>(elevation.rows())),
+        ny_(static_cast<int>(elevation.cols())),
+        slots_(slots),
+        pad_(pad),
+        stride_(static_cast<std::size_t>(nx_) + 1 + 2 * static_cast<std::size_t>(pad)),
+        z_ref_(z_ref),
+        has_unknown_(has_unknown),
+        known_moments_(known_moments) {
+    const std::size_t size = stride_ * slots_;
+    z_.resize(size);
+    xz_.resize(size);
+    zz_.resize(size);
+    if (known_moments_) {
+      n_.resize(size);
+      x_.resize(size);
+      xx_.resize(size);
     }
+    if (has_unknown_) unknown_.resize(size);
   }
 
-  // Unknown cells in the disk around (ix, iy).
+  // Fills row iy's slot (overwriting row iy - slots).
+  void build(int iy) {
+    const float* row = elevation_.data() + static_cast<std::size_t>(iy) * nx_;
+    const std::size_t base = offset(iy);
+    double* pz = z_.data() + base;
+    double* pxz = xz_.data() + base;
+    double* pzz = zz_.data() + base;
+    double sz = 0, sxz = 0, szz = 0;
+    if (!has_unknown_) {
+      for (int ix = 0; ix < nx_; ++ix) {
+        const double dz = static_cast<double>(row[ix]) - z_ref_;
+        sz += dz;
+        sxz += ix * dz;
+        szz += dz * dz;
+        pz[ix + 1] = sz;
+        pxz[ix + 1] = sxz;
+        pzz[ix + 1] = szz;
+      }
+    } else {
+      int* pu = unknown_.data() + base;
+      int su = 0;
+      double sn = 0, sx = 0, sxx = 0;
+      for (int ix = 0; ix < nx_; ++ix) {
+        const bool known = !std::isnan(row[ix]);
+        const double dz = known ? static_cast<double>(row[ix]) - z_ref_ : 0.0;
+        su += known ? 0 : 1;
+        sz += dz;
+        sxz += ix * dz;
+        szz += dz * dz;
+        pz[ix + 1] = sz;
+        pxz[ix + 1] = sxz;
+        pzz[ix + 1] = szz;
+        pu[ix + 1] = su;
+        if (known_moments_) {
+          sn += known ? 1.0 : 0.0;
+          sx += known ? ix : 0.0;
+          sxx += known ? static_cast<double>(ix) * ix : 0.0;
+          n_[base + ix + 1] = sn;
+          x_[base + ix + 1] = sx;
+          xx_[base + ix + 1] = sxx;
+        }
+      }
+      padRow(unknown_, base);
+      if (known_moments_) {
+        padRow(n_, base);
+        padRow(x_, base);
+        padRow(xx_, base);
+      }
+    }
+    padRow(z_, base);
+    padRow(xz_, base);
+    padRow(zz_, base);
+  }
+
+  const double* z(int iy) const { return z_.data() + offset(iy); }
+  const double* xz(int iy) const { return xz_.data() + offset(iy); }
+  const double* zz(int iy) const { return zz_.data() + offset(iy); }
+  const int* unknown(int iy) const { return unknown_.data() + offset(iy); }
+
+  // Unknown cells in the disk around (ix, iy); its rows must be in the ring.
   int unknownInDisk(int ix, int iy, const std::vector<int>& half) const {
-    if (!has_unknown) return 0;
+    if (!has_unknown_) return 0;
     const int r = static_cast<int>(half.size()) - 1;
     int count = 0;
-    for (int dy = std::max(-r, -iy); dy <= std::min(r, ny - 1 - iy); ++dy) {
+    for (int dy = std::max(-r, -iy); dy <= std::min(r, ny_ - 1 - iy); ++dy) {
       const int w = half[std::abs(dy)];
-      const std::size_t base = static_cast<std::size_t>(iy + dy) * (nx + 1);
-      count += unknown[base + std::min(ix + w, nx - 1) + 1] - unknown[base + std::max(ix - w, 0)];
+      const int* pu = unknown(iy + dy);
+      count += pu[std::min(ix + w, nx_ - 1) + 1] - pu[std::max(ix - w, 0)];
     }
     return count;
   }
 
-  // Moments of the disk around (ix, iy), clipped to the map. Without known_moments every cell of
-  // the disk is known (the caller checked), so the x moments follow from the segment bounds.
+  // Moments of the disk around (ix, iy), clipped to the map; its rows must be in the ring.
+  // Without known moments every cell of the disk is known (the caller checked), so the x moments
+  // follow from the segment bounds.
   DiskMoments momentsInDisk(int ix, int iy, const std::vector<int>& half) const {
     const int r = static_cast<int>(half.size()) - 1;
     double sn = 0, sx = 0, sxx = 0, sv = 0, svv = 0, sxv = 0, sz = 0, sxz = 0, szz = 0, svz = 0;
-    for (int dy = std::max(-r, -iy); dy <= std::min(r, ny - 1 - iy); ++dy) {
+    for (int dy = std::max(-r, -iy); dy <= std::min(r, ny_ - 1 - iy); ++dy) {
       const int w = half[std::abs(dy)];
       const int s = std::max(ix - w, 0);
-      const int e = std::min(ix + w, nx - 1) + 1;  // segment [s, e)
-      const std::size_t base = static_cast<std::size_t>(iy + dy) * (nx + 1);
+      const int e = std::min(ix + w, nx_ - 1) + 1;  // segment [s, e)
+      const std::size_t base = offset(iy + dy);
       double rn, rx, rxx;
-      if (known_moments) {
-        rn = n[base + e] - n[base + s];
-        rx = x[base + e] - x[base + s];
-        rxx = xx[base + e] - xx[base + s];
+      if (known_moments_) {
+        rn = n_[base + e] - n_[base + s];
+        rx = x_[base + e] - x_[base + s];
+        rxx = xx_[base + e] - xx_[base + s];
       } else {
-        // sum_{k=s}^{e-1} k and k^2 in closed form.
-        const auto squares = [](double k) { return k * (k + 1.0) * (2.0 * k + 1.0) / 6.0; };
-        rn = e - s;
-        rx = 0.5 * (s + e - 1.0) * (e - s);
-        rxx = squares(e - 1.0) - squares(s - 1.0);
+        segmentMoments(s, e, rn, rx, rxx);
       }
-      const double rz = z[base + e] - z[base + s];
+      const double rz = z_[base + e] - z_[base + s];
       sn += rn;
       sx += rx;
       sxx += rxx;
@@ -171,8 +219,8 @@ struct RowPrefixSums {
       svv += static_cast<double>(dy) * dy * rn;
       sxv += dy * rx;
       sz += rz;
-      sxz += xz[base + e] - xz[base + s];
-      szz += zz[base + e] - zz[base + s];
+      sxz += xz_[base + e] - xz_[base + s];
+      szz += zz_[base + e] - zz_[base + s];
       svz += dy * rz;
     }
     // Shift x from map indices to u = ix' - ix.
@@ -189,7 +237,137 @@ struct RowPrefixSums {
     m.szz = szz;
     return m;
   }
+
+  // Count, sum k and sum k^2 over the integers k in [s, e), in closed form.
+  static void segmentMoments(int s, int e, double& n, double& sum, double& sum_sq) {
+    const auto squares = [](double k) { return k * (k + 1.0) * (2.0 * k + 1.0) / 6.0; };
+    n = e - s;
+    sum = 0.5 * (s + e - 1.0) * (e - s);
+    sum_sq = squares(e - 1.0) - squares(s - 1.0);
+  }
+
+ private:
+  std::size_t offset(int iy) const {
+    return static_cast<std::size_t>(iy % slots_) * stride_ + static_cast<std::size_t>(pad_);
+  }
+  // Left padding 0 (with entry 0), right padding the row total.
+  template <typename T>
+  void padRow(std::vector<T>& prefix, std::size_t base) const {
+    T* p = prefix.data() + base;
+    std::fill(p - pad_, p + 1, T(0));
+    std::fill(p + nx_ + 1, p + nx_ + 1 + pad_, p[nx_]);
+  }
+
+  const Eigen::MatrixXf& elevation_;
+  int nx_, ny_, slots_, pad_;
+  std::size_t stride_;
+  double z_ref_;
+  bool has_unknown_, known_moments_;
+  std::vector<double> z_, xz_, zz_;  // z, ix z, z^2
+  std::vector<double> n_, x_, xx_;   // known count, ix, ix^2 (only with known moments)
+  std::vector<int> unknown_;         // unknown count (only when the map has unknown cells)
 };
+
+// Known-cell count and elevation range in one pass over the map.
+struct ElevationSummary {
+  long known = 0;
+  double min = 0.0, max = 0.0;
+};
+
+ElevationSummary summarize(const Eigen::MatrixXf& elevation) {
+  ElevationSummary s;
+  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+  const float* z = elevation.data();
+  const long size = static_cast<long>(elevation.size());
+  long unknown = 0;
+  for (long i = 0; i < size; ++i) {
+    const bool known = !std::isnan(z[i]);
+    unknown += known ? 0 : 1;
+    lo = known ? std::min(lo, z[i]) : lo;
+    hi = known ? std::max(hi, z[i]) : hi;
+  }
+  s.known = size - unknown;
+  s.min = lo;
+  s.max = hi;
+  return s;
+}
+
+// Adds one disk row's unknown-cell counts to the cells [begin, end) (vectorised).
+void accumulateUnknownRow(const int* __restrict pu, int w, int begin, int end, int* __restrict au) {
+  for (int ix = begin; ix < end; ++ix) au[ix] += pu[ix + w + 1] - pu[ix - w];
+}
+
+// Geometry of the disks of one row far from the map's y borders: disk cell count n, sum u,
+// sum u^2 and sum v^2 per ix (u, v in cells); sum v = sum u v = 0 by the rows' symmetry.
+struct RowDiskGeometry {
+  std::vector<double> n, su, suu, svv;
+};
+
+RowDiskGeometry rowDiskGeometry(int nx, const std::vector<int>& half) {
+  const int r = static_cast<int>(half.size()) - 1;
+  RowDiskGeometry g;
+  g.n.assign(nx, 0.0);
+  g.su.assign(nx, 0.0);
+  g.suu.assign(nx, 0.0);
+  g.svv.assign(nx, 0.0);
+  for (int ix = 0; ix < nx; ++ix)
+    for (int dy = -r; dy <= r; ++dy) {
+      const int w = half[std::abs(dy)];
+      double n, sx, sxx;
+      RowPrefixRing::segmentMoments(std::max(ix - w, 0), std::min(ix + w, nx - 1) + 1, n, sx, sxx);
+      g.n[ix] += n;
+      g.su[ix] += sx - ix * n;
+      g.suu[ix] += sxx - 2.0 * ix * sx + static_cast<double>(ix) * ix * n;
+      g.svv[ix] += static_cast<double>(dy) * dy * n;
+    }
+  return g;
+}
+
+// Slope and roughness of kDiskBlock consecutive cells [ix0, ix0 + block) of an output row far
+// from the y borders whose disks are fully known (clipped in x at most). rows_* point at the
+// padded prefix sums of the disk's 2r + 1 rows (dy = -r..r), half[|dy|] is the row's half-width.
+// Each disk row adds P[ix + w + 1] - P[ix - w]: O(r) differences per cell, no loop over the
+// disk's cells; the block's sums stay in registers (fixed-size Eigen arrays vectorise, sqrt
+// included).
+constexpr int kDiskBlock = 8;
+void fitDiskBlock(const double* const* rows_z, const double* const* rows_xz,
+                  const double* const* rows_zz, const std::vector<int>& half,
+                  const RowDiskGeometry& geo, int ix0, double inv_res2, float* slope,
+                  float* rough) {
+  using Block = Eigen::Array<double, kDiskBlock, 1>;
+  using BlockMap = Eigen::Map<const Block>;
+  const int r = static_cast<int>(half.size()) - 1;
+  Block sz = Block::Zero(), sxz = Block::Zero(), szz = Block::Zero(), svz = Block::Zero();
+  for (int k = 0; k <= 2 * r; ++k) {
+    const int w = half[std::abs(k - r)];
+    const double dy = k - r;
+    const double* pz = rows_z[k] + ix0;
+    const double* pxz = rows_xz[k] + ix0;
+    const double* pzz = rows_zz[k] + ix0;
+    const Block dz = BlockMap(pz + w + 1) - BlockMap(pz - w);
+    sz += dz;
+    svz += dy * dz;
+    sxz += BlockMap(pxz + w + 1) - BlockMap(pxz - w);
+    szz += BlockMap(pzz + w + 1) - BlockMap(pzz - w);
+  }
+  // With sum v = sum u v = 0 the normal equations split: b = sum v z / sum v^2, and (a, c) from
+  // [suu su; su n] (a, c) = (suz, sz). Full disks have su = 0: a = suz / suu, c = mean z.
+  const BlockMap n(geo.n.data() + ix0), su(geo.su.data() + ix0), suu(geo.suu.data() + ix0),
+      svv(geo.svv.data() + ix0);
+  const Block ix = Block::LinSpaced(ix0, ix0 + kDiskBlock - 1);
+  const Block suz = sxz - ix * sz;
+  const Block inv_det = 1.0 / (suu * n - su * su);
+  const Block a = (n * suz - su * sz) * inv_det;
+  const Block c = (suu * sz - su * suz) * inv_det;
+  const Block b = svz / svv;
+  // Residual sum of squares of the least-squares plane: sum z^2 - (a, b, c) . (suz, svz, sz).
+  const Block sse = (szz - a * suz - b * svz - c * sz).max(0.0);
+  const Block g2 = (a * a + b * b) * inv_res2;
+  Eigen::Map<Eigen::Array<float, kDiskBlock, 1>>(slope + ix0) =
+      atanNonNegative<Block>(g2.sqrt()).cast<float>();
+  Eigen::Map<Eigen::Array<float, kDiskBlock, 1>>(rough + ix0) =
+      (sse / (n * (1.0 + g2))).sqrt().cast<float>();
+}
 
 }  // namespace
 
@@ -216,40 +394,33 @@ void computePlaneFitLayers(const ElevationMap& map, const TerrainAnalysisParams&
   const int nx = map.sizeX();
   const int ny = map.sizeY();
   const double res = map.resolution();
-  slope_rad.setConstant(nx, ny, kNaNf);
-  roughness_m.setConstant(nx, ny, kNaNf);
-  const auto range = map.heightRange();
-  if (!range) return;
+  slope_rad.resize(nx, ny);
+  roughness_m.resize(nx, ny);
+  const ElevationSummary summary = summarize(map.elevation());
+  if (summary.known == 0) {
+    slope_rad.setConstant(kNaNf);
+    roughness_m.setConstant(kNaNf);
+    return;
+  }
 
   const std::vector<int> half = diskHalfWidths(params.radiusCells(res));
   const int r = static_cast<int>(half.size()) - 1;
-  const bool has_unknown = map.knownCount() < map.geometry().cellCount();
+  const bool has_unknown = summary.known < map.geometry().cellCount();
   const bool allow_unknown = params.unknown_is_traversable;
-  RowPrefixSums prefix;
-  prefix.build(map.elevation(), 0.5 * (static_cast<double>(range->first) + range->second),
-               has_unknown, has_unknown && allow_unknown);
-
-  // Full-disk constants: with u, v relative to the centre, sum u = sum v = sum u v = 0 and
-  // sum u^2 = sum v^2 = q, so the normal equations decouple: a = sum u z / q, b = sum v z / q,
-  // c = sum z / n, and the residual sum of squares is sum z^2 - a sum u z - b sum v z - c sum z.
-  double disk_n = 0.0, disk_q = 0.0;
-  for (int dy = -r; dy <= r; ++dy)
-    for (int dx = -half[std::abs(dy)]; dx <= half[std::abs(dy)]; ++dx) {
-      disk_n += 1.0;
-      disk_q += static_cast<double>(dx) * dx;
-    }
-  const bool fast_disk = disk_n >= 3.0 && disk_q > 0.0;
-  const double inv_q = fast_disk ? 1.0 / disk_q : 0.0;
-  const double inv_n = 1.0 / disk_n;
+  RowPrefixRing prefix(map.elevation(), 2 * r + 1, r, 0.5 * (summary.min + summary.max),
+                       has_unknown, has_unknown && allow_unknown);
   const double inv_res2 = 1.0 / (res * res);
 
-  // Cells whose disk lies inside the map in x: [r, nx - r); accumulators for one output row.
-  const int mid_begin = r;
-  const int mid_end = std::max(r, nx - r);
-  std::vector<double> acc_z(nx), acc_xz(nx), acc_zz(nx), acc_vz(nx);
+  // Rows whose disks are not clipped in y, on a map at least a block wide, go through the
+  // vectorised block fit (r >= 1 and nx >= 2 keep every such disk non-collinear).
+  const bool block_rows_possible = r >= 1 && nx >= kDiskBlock;
+  const RowDiskGeometry geo = block_rows_possible ? rowDiskGeometry(nx, half) : RowDiskGeometry{};
+  std::vector<const double*> rows_z(2 * r + 1), rows_xz(2 * r + 1), rows_zz(2 * r + 1);
   std::vector<int> acc_unknown(has_unknown ? nx : 0);
 
   const auto fitGeneric = [&](int ix, int iy) {
+    slope_rad(ix, iy) = kNaNf;
+    roughness_m(ix, iy) = kNaNf;
     if (has_unknown && !allow_unknown && prefix.unknownInDisk(ix, iy, half) > 0) return;
     double slope = 0.0, rough = 0.0;
     if (fitFromMoments(prefix.momentsInDisk(ix, iy, half), res, slope, rough)) {
@@ -258,67 +429,35 @@ void computePlaneFitLayers(const ElevationMap& map, const TerrainAnalysisParams&
     }
   };
 
+  int built = 0;  // rows [max(0, built - 2r - 1), built) are in the ring
   for (int iy = 0; iy < ny; ++iy) {
-    const bool full_rows = fast_disk && iy >= r && iy + r < ny && mid_end > mid_begin;
-    if (!full_rows) {
+    for (; built <= std::min(iy + r, ny - 1); ++built) prefix.build(built);
+    if (!(block_rows_possible && iy >= r && iy + r < ny)) {
       for (int ix = 0; ix < nx; ++ix) fitGeneric(ix, iy);
       continue;
     }
-    for (int ix = 0; ix < mid_begin; ++ix) fitGeneric(ix, iy);
-    for (int ix = mid_end; ix < nx; ++ix) fitGeneric(ix, iy);
-
-    // Sum the disk's row segments [ix - w, ix + w] for all interior ix at once (contiguous,
-    // vectorisable): O(r) prefix-sum differences per cell, no loop over the disk's cells.
-    double* az = acc_z.data();
-    double* axz = acc_xz.data();
-    double* azz = acc_zz.data();
-    double* avz = acc_vz.data();
-    std::fill(az + mid_begin, az + mid_end, 0.0);
-    std::fill(axz + mid_begin, axz + mid_end, 0.0);
-    std::fill(azz + mid_begin, azz + mid_end, 0.0);
-    std::fill(avz + mid_begin, avz + mid_end, 0.0);
-    if (has_unknown) std::fill(acc_unknown.begin() + mid_begin, acc_unknown.begin() + mid_end, 0);
-    for (int dy = -r; dy <= r; ++dy) {
-      const int w = half[std::abs(dy)];
-      const std::size_t base = static_cast<std::size_t>(iy + dy) * (nx + 1);
-      const double* pz = prefix.z.data() + base;
-      const double* pxz = prefix.xz.data() + base;
-      const double* pzz = prefix.zz.data() + base;
-      const double fdy = dy;
-      for (int ix = mid_begin; ix < mid_end; ++ix) {
-        const double rz = pz[ix + w + 1] - pz[ix - w];
-        az[ix] += rz;
-        avz[ix] += fdy * rz;
-        axz[ix] += pxz[ix + w + 1] - pxz[ix - w];
-        azz[ix] += pzz[ix + w + 1] - pzz[ix - w];
-      }
-      if (has_unknown) {
-        const int* pu = prefix.unknown.data() + base;
-        int* au = acc_unknown.data();
-        for (int ix = mid_begin; ix < mid_end; ++ix) au[ix] += pu[ix + w + 1] - pu[ix - w];
-      }
+    for (int k = 0; k <= 2 * r; ++k) {
+      rows_z[k] = prefix.z(iy + k - r);
+      rows_xz[k] = prefix.xz(iy + k - r);
+      rows_zz[k] = prefix.zz(iy + k - r);
     }
     float* slope_col = slope_rad.data() + static_cast<std::size_t>(iy) * nx;
     float* rough_col = roughness_m.data() + static_cast<std::size_t>(iy) * nx;
-    for (int ix = mid_begin; ix < mid_end; ++ix) {
-      const double sz = az[ix];
-      const double suz = axz[ix] - ix * sz;
-      const double svz = avz[ix];
-      const double a = suz * inv_q;
-      const double b = svz * inv_q;
-      const double sse = std::max(0.0, azz[ix] - a * suz - b * svz - sz * sz * inv_n);
-      const double g2 = (a * a + b * b) * inv_res2;
-      slope_col[ix] = static_cast<float>(std::atan(std::sqrt(g2)));
-      rough_col[ix] = static_cast<float>(std::sqrt(sse * inv_n / (1.0 + g2)));
+    // Whole blocks, the last one shifted back to end at nx (the overlap is computed twice).
+    for (int ix0 = 0;; ix0 += kDiskBlock) {
+      const int start = std::min(ix0, nx - kDiskBlock);
+      fitDiskBlock(rows_z.data(), rows_xz.data(), rows_zz.data(), half, geo, start, inv_res2,
+                   slope_col, rough_col);
+      if (start + kDiskBlock >= nx) break;
     }
     if (has_unknown) {
       // Disks holding unknown cells: NaN, or a fit over their known cells only.
-      for (int ix = mid_begin; ix < mid_end; ++ix) {
-        if (acc_unknown[ix] == 0) continue;
-        slope_col[ix] = kNaNf;
-        rough_col[ix] = kNaNf;
-        if (allow_unknown) fitGeneric(ix, iy);
-      }
+      std::fill(acc_unknown.begin(), acc_unknown.end(), 0);
+      for (int dy = -r; dy <= r; ++dy)
+        accumulateUnknownRow(prefix.unknown(iy + dy), half[std::abs(dy)], 0, nx,
+                             acc_unknown.data());
+      for (int ix = 0; ix < nx; ++ix)
+        if (acc_unknown[ix] != 0) fitGeneric(ix, iy);
     }
   }
 }
@@ -332,46 +471,58 @@ void computeSockLayers(const ElevationMap& map, const TerrainAnalysisParams& par
   const int ny = map.sizeY();
   const double res = map.resolution();
   const int delta = params.sockDeltaCells(res);
-  const double alpha = params.sock_alpha;
-  const double lambda = params.sock_lambda;
+  const float alpha = static_cast<float>(params.sock_alpha);
+  const float beta = 1.0f - alpha;
+  const float lambda = static_cast<float>(params.sock_lambda);
+  // p = exp(-lambda S) > 0.5  <=>  S < ln 2 / lambda.
+  const float threshold = static_cast<float>(std::log(2.0) / params.sock_lambda);
   const std::uint8_t unknown_value = params.unknown_is_traversable ? 1 : 0;
   sock_score.resize(nx, ny);
   traversability.resize(nx, ny);
   traversable.resize(nx, ny);
-  const Eigen::MatrixXf& z = map.elevation();
   const float just_above_half = std::nextafter(0.5f, 1.0f);
+  // Paper: S_h = |z(i, j + D) - z(i, j - D)| / (2 D eps), S_v likewise along the other axis;
+  // here the denominator is the actual distance (one-sided at the border) and a map one cell
+  // wide along an axis has no difference along it (0). Unknown inputs make S NaN by arithmetic:
+  // (z_c - z_c) adds 0, or NaN when the cell itself is unknown.
+  const auto inverseSpan = [res](int lo, int hi) {
+    return hi > lo ? static_cast<float>(1.0 / ((hi - lo) * res)) : 0.0f;
+  };
+  const float inv_full = static_cast<float>(1.0 / (2 * delta * res));
+  const int mid_begin = std::min(delta, nx);
+  const int mid_end = std::max(mid_begin, nx - delta);
   for (int iy = 0; iy < ny; ++iy) {
     const int y_lo = std::max(iy - delta, 0);
     const int y_hi = std::min(iy + delta, ny - 1);
-    for (int ix = 0; ix < nx; ++ix) {
+    const float inv_y = inverseSpan(y_lo, y_hi);
+    const float* __restrict zc = map.elevation().data() + static_cast<std::size_t>(iy) * nx;
+    const float* __restrict zd = map.elevation().data() + static_cast<std::size_t>(y_lo) * nx;
+    const float* __restrict zu = map.elevation().data() + static_cast<std::size_t>(y_hi) * nx;
+    float* __restrict s = sock_score.data() + static_cast<std::size_t>(iy) * nx;
+    const auto scoreAt = [&](int ix) {
       const int x_lo = std::max(ix - delta, 0);
       const int x_hi = std::min(ix + delta, nx - 1);
-      const float z_c = z(ix, iy);
-      const float z_l = z(x_lo, iy), z_r = z(x_hi, iy);
-      const float z_d = z(ix, y_lo), z_u = z(ix, y_hi);
-      if (std::isnan(z_c) || std::isnan(z_l) || std::isnan(z_r) || std::isnan(z_d) ||
-          std::isnan(z_u)) {
-        sock_score(ix, iy) = kNaNf;
-        traversability(ix, iy) = kNaNf;
-        traversable(ix, iy) = unknown_value;
-        continue;
-      }
-      // Paper: S_h = |z(i, j + D) - z(i, j - D)| / (2 D eps), S_v likewise along the other
-      // axis; here the denominator is the actual distance (one-sided at the border) and a map
-      // one cell wide along an axis has no difference along it (0).
-      const double s_h =
-          x_hi > x_lo ? std::abs(static_cast<double>(z_r) - z_l) / ((x_hi - x_lo) * res) : 0.0;
-      const double s_v =
-          y_hi > y_lo ? std::abs(static_cast<double>(z_u) - z_d) / ((y_hi - y_lo) * res) : 0.0;
-      const double s = alpha * s_h + (1.0 - alpha) * s_v;
-      const double p = std::exp(-lambda * s);
-      const bool free = p > 0.5;
-      // Keep the stored float p on the same side of 0.5 as the mask.
-      float p_f = static_cast<float>(p);
-      p_f = free ? std::max(p_f, just_above_half) : std::min(p_f, 0.5f);
-      sock_score(ix, iy) = static_cast<float>(s);
-      traversability(ix, iy) = p_f;
-      traversable(ix, iy) = free ? 1 : 0;
+      s[ix] = alpha * std::abs(zc[x_hi] - zc[x_lo]) * inverseSpan(x_lo, x_hi) +
+              beta * std::abs(zu[ix] - zd[ix]) * inv_y + (zc[ix] - zc[ix]);
+    };
+    for (int ix = 0; ix < mid_begin; ++ix) scoreAt(ix);
+    for (int ix = mid_begin; ix < mid_end; ++ix)
+      s[ix] = alpha * std::abs(zc[ix + delta] - zc[ix - delta]) * inv_full +
+              beta * std::abs(zu[ix] - zd[ix]) * inv_y + (zc[ix] - zc[ix]);
+    for (int ix = std::max(mid_end, mid_begin); ix < nx; ++ix) scoreAt(ix);
+
+    // p = exp(-lambda S) through Eigen's vectorised exp; exp(NaN) stays NaN.
+    float* __restrict p = traversability.data() + static_cast<std::size_t>(iy) * nx;
+    Eigen::Map<Eigen::ArrayXf>(p, nx) = (-lambda * Eigen::Map<const Eigen::ArrayXf>(s, nx)).exp();
+    std::uint8_t* __restrict free = traversable.data() + static_cast<std::size_t>(iy) * nx;
+    for (int ix = 0; ix < nx; ++ix) {
+      const float score = s[ix];
+      const bool known = score == score;
+      const bool is_free = score < threshold;
+      // Keep the stored p on the same side of 0.5 as the mask despite rounding.
+      const float prob = is_free ? std::max(p[ix], just_above_half) : std::min(p[ix], 0.5f);
+      p[ix] = known ? prob : kNaNf;
+      free[ix] = known ? (is_free ? 1 : 0) : unknown_value;
     }
   }
 }
@@ -447,48 +598,52 @@ void computeStepHeightLayer(const ElevationMap& map, const TerrainAnalysisParams
       }
     }
     float* col = step_height_m.data() + static_cast<std::size_t>(iy) * nx;
-    for (int ix = 0; ix < nx; ++ix)
-      col[ix] = out_max[ix] == lowest ? kNaNf : out_max[ix] - out_min[ix];
+    // No known cell leaves max - min = -inf; -inf * 0 turns it into NaN, 0 elsewhere (branch-free).
+    for (int ix = 0; ix < nx; ++ix) {
+      const float diff = out_max[ix] - out_min[ix];
+      col[ix] = diff + diff * 0.0f;
+    }
   }
 }
 
-Eigen::MatrixXf distanceToBlocked(const MaskLayer& free_mask, double resolution) {
+void distanceToBlocked(const MaskLayer& free_mask, double resolution, Eigen::MatrixXf& out) {
   TERRANAV_REQUIRE(std::isfinite(resolution) && resolution > 0.0, "distance transform",
                    "resolution", "must be a positive number of metres", toText(resolution));
   const int nx = static_cast<int>(free_mask.rows());
   const int ny = static_cast<int>(free_mask.cols());
-  Eigen::MatrixXf out(nx, ny);
-  if (nx == 0 || ny == 0) return out;
+  out.resize(nx, ny);
+  if (nx == 0 || ny == 0) return;
 
-  // Pass 1, along y for all columns at once (memory runs along x): g = |iy - nearest blocked
-  // iy'| in the same column, kFar when the column has none.
-  const int k_far = nx + ny + 2;
-  std::vector<int> g(static_cast<std::size_t>(nx) * ny);
+  // Pass 1, along y for all columns at once (memory runs along x): out = |iy - nearest blocked
+  // iy'| in the same column, far when the column has none (exact small integers in float).
+  const float far = static_cast<float>(nx + ny + 2);
   const std::uint8_t* mask = free_mask.data();
-  for (int ix = 0; ix < nx; ++ix) g[ix] = mask[ix] == 0 ? 0 : k_far;
+  float* g = out.data();
+  for (int ix = 0; ix < nx; ++ix) g[ix] = mask[ix] == 0 ? 0.0f : far;
   for (int iy = 1; iy < ny; ++iy) {
-    const std::uint8_t* m = mask + static_cast<std::size_t>(iy) * nx;
-    const int* prev = g.data() + static_cast<std::size_t>(iy - 1) * nx;
-    int* cur = g.data() + static_cast<std::size_t>(iy) * nx;
-    for (int ix = 0; ix < nx; ++ix) cur[ix] = m[ix] == 0 ? 0 : std::min(prev[ix] + 1, k_far);
+    const std::uint8_t* __restrict m = mask + static_cast<std::size_t>(iy) * nx;
+    const float* __restrict prev = g + static_cast<std::size_t>(iy - 1) * nx;
+    float* __restrict cur = g + static_cast<std::size_t>(iy) * nx;
+    for (int ix = 0; ix < nx; ++ix)
+      cur[ix] = static_cast<float>(m[ix] != 0) * std::min(prev[ix] + 1.0f, far);
   }
   for (int iy = ny - 2; iy >= 0; --iy) {
-    const int* next = g.data() + static_cast<std::size_t>(iy + 1) * nx;
-    int* cur = g.data() + static_cast<std::size_t>(iy) * nx;
-    for (int ix = 0; ix < nx; ++ix) cur[ix] = std::min(cur[ix], next[ix] + 1);
+    const float* __restrict next = g + static_cast<std::size_t>(iy + 1) * nx;
+    float* __restrict cur = g + static_cast<std::size_t>(iy) * nx;
+    for (int ix = 0; ix < nx; ++ix) cur[ix] = std::min(cur[ix], next[ix] + 1.0f);
   }
 
   // Pass 2, along x per row: lower envelope of the parabolas (ix - q)^2 + g(q)^2
-  // (Felzenszwalb and Huttenlocher 2012), linear in the row length.
+  // (Felzenszwalb and Huttenlocher 2012), linear in the row length; then metres.
   std::vector<double> f(nx), bound(nx + 1);
   std::vector<int> vertex(nx);
+  const float inf = std::numeric_limits<float>::infinity();
   for (int iy = 0; iy < ny; ++iy) {
-    const int* grow = g.data() + static_cast<std::size_t>(iy) * nx;
-    float* orow = out.data() + static_cast<std::size_t>(iy) * nx;
+    float* row = g + static_cast<std::size_t>(iy) * nx;
     int k = -1;
     for (int q = 0; q < nx; ++q) {
-      if (grow[q] >= k_far) continue;  // no parabola: nothing blocked in this column
-      f[q] = static_cast<double>(grow[q]) * grow[q];
+      if (row[q] >= far) continue;  // no parabola: nothing blocked in this column
+      f[q] = static_cast<double>(row[q]) * row[q];
       if (k < 0) {
         k = 0;
         vertex[0] = q;
@@ -510,29 +665,41 @@ Eigen::MatrixXf distanceToBlocked(const MaskLayer& free_mask, double resolution)
       bound[k + 1] = kInf;
     }
     if (k < 0) {
-      std::fill(orow, orow + nx, std::numeric_limits<float>::infinity());
+      std::fill(row, row + nx, inf);
       continue;
     }
     int j = 0;
     for (int q = 0; q < nx; ++q) {
       while (bound[j + 1] < q) ++j;
       const double dq = q - vertex[j];
-      orow[q] = static_cast<float>(std::sqrt(dq * dq + f[vertex[j]]) * resolution);
+      row[q] = static_cast<float>(dq * dq + f[vertex[j]]);  // squared distance, cells^2
     }
+    Eigen::Map<Eigen::ArrayXf> squared(row, nx);
+    squared = squared.sqrt() * static_cast<float>(resolution);
   }
+}
+
+Eigen::MatrixXf distanceToBlocked(const MaskLayer& free_mask, double resolution) {
+  Eigen::MatrixXf out;
+  distanceToBlocked(free_mask, resolution, out);
   return out;
 }
 
-TerrainLayers analyzeTerrain(const ElevationMap& map, const TerrainAnalysisParams& params) {
+void analyzeTerrain(const ElevationMap& map, const TerrainAnalysisParams& params,
+                    TerrainLayers& layers) {
   params.validate();
   requireLayerMatchesGeometry(map, "terrain analysis");
-  TerrainLayers layers;
   layers.geometry = map.geometry();
   layers.params = params;
   computePlaneFitLayers(map, params, layers.slope_rad, layers.roughness_m);
   computeSockLayers(map, params, layers.sock_score, layers.traversability, layers.traversable);
-  layers.distance_to_untraversable_m = distanceToBlocked(layers.traversable, map.resolution());
+  distanceToBlocked(layers.traversable, map.resolution(), layers.distance_to_untraversable_m);
   computeStepHeightLayer(map, params, layers.step_height_m);
+}
+
+TerrainLayers analyzeTerrain(const ElevationMap& map, const TerrainAnalysisParams& params) {
+  TerrainLayers layers;
+  analyzeTerrain(map, params, layers);
   return layers;
 }
 

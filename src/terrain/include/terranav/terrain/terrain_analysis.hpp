@@ -55,6 +55,9 @@ struct TerrainLayers {
 
 /// Full analysis of a map (plane fit, Sock traversability, distance transform, step height).
 TerrainLayers analyzeTerrain(const ElevationMap& map, const TerrainAnalysisParams& params);
+/// The same into existing layers, reusing their storage when the map size is unchanged.
+void analyzeTerrain(const ElevationMap& map, const TerrainAnalysisParams& params,
+                    TerrainLayers& layers);
 
 /// Plane-fit slope and roughness layers only (prefix-sum implementation).
 void computePlaneFitLayers(const ElevationMap& map, const TerrainAnalysisParams& params,
@@ -75,6 +78,8 @@ void computeStepHeightLayer(const ElevationMap& map, const TerrainAnalysisParams
 /// Exact Euclidean distance (m) from each cell centre to the nearest cell with mask == 0
 /// (linear-time separable transform, Felzenszwalb and Huttenlocher). +inf if there is none.
 Eigen::MatrixXf distanceToBlocked(const MaskLayer& free_mask, double resolution);
+/// The same into `out`, reusing its storage.
+void distanceToBlocked(const MaskLayer& free_mask, double resolution, Eigen::MatrixXf& out);
 
 /// Result of one least-squares plane fit.
 struct PlaneFit {

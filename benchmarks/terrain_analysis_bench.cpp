@@ -1,0 +1,205 @@
+// Speed of the terrain analysis layers (DESIGN section 7): the full analysis on 200x200 and
+// 1024x1024 rough maps at 5 cm cells (footprint radius 0.3 m), each layer alone, and the
+// prefix-sum plane fit against the per-cell reference fit over all cells of the same 200x200 map,
+// measured side by side in this run; the ratio is printed at the end.
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <thread>
+
+#include <benchmark/benchmark.h>
+
+#include "terranav/core/random.hpp"
+#include "terranav/terrain/terrain_analysis.hpp"
+
+namespace terranav {
+namespace {
+
+// Hills, ridges and 5 mm noise: every cell known, slopes between flat and untraversable.
+ElevationMap benchmarkMap(int size) {
+  GridGeometry g;
+  g.resolution = 0.05;
+  g.size_x = size;
+  g.size_y = size;
+  ElevationMap map(g);
+  RandomEngine rng(42);
+  for (int iy = 0; iy < size; ++iy)
+    for (int ix = 0; ix < size; ++ix) {
+      const Eigen::Vector2d p = g.cellCenter({ix, iy});
+      map.at(ix, iy) =
+          static_cast<float>(0.25 * std::sin(0.9 * p.x()) * std::cos(0.6 * p.y()) +
+                             0.03 * std::sin(3.1 * p.x() + 2.3 * p.y()) + 0.005 * rng.uniform());
+    }
+  return map;
+}
+
+TerrainAnalysisParams benchmarkParams() {
+  TerrainAnalysisParams p;
+  p.footprint_radius_m = 0.3;
+  return p;
+}
+
+void BM_AnalyzeTerrain(benchmark::State& state) {
+  const ElevationMap map = benchmarkMap(static_cast<int>(state.range(0)));
+  const TerrainAnalysisParams params = benchmarkParams();
+  for (auto _ : state) {
+    TerrainLayers layers = analyzeTerrain(map, params);
+    benchmark::DoNotOptimize(layers.slope_rad.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["cells"] = static_cast<double>(map.geometry().cellCount());
+  state.counters["ns_per_cell"] = benchmark::Counter(
+      static_cast<double>(map.geometry().cellCount()),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_AnalyzeTerrain)->Arg(200)->Arg(1024)->Unit(benchmark::kMillisecond);
+
+// The per-map-update case: layers reused from the previous update (no fresh allocation).
+void BM_AnalyzeTerrainInPlace(benchmark::State& state) {
+  const ElevationMap map = benchmarkMap(static_cast<int>(state.range(0)));
+  const TerrainAnalysisParams params = benchmarkParams();
+  TerrainLayers layers;
+  for (auto _ : state) {
+    analyzeTerrain(map, params, layers);
+    benchmark::DoNotOptimize(layers.slope_rad.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["blocked_share"] = static_cast<double>((layers.traversable.array() == 0).count()) /
+                                    static_cast<double>(map.geometry().cellCount());
+}
+BENCHMARK(BM_AnalyzeTerrainInPlace)->Arg(200)->Arg(1024)->Unit(benchmark::kMillisecond);
+
+void BM_PlaneFitLayers(benchmark::State& state) {
+  const ElevationMap map = benchmarkMap(static_cast<int>(state.range(0)));
+  const TerrainAnalysisParams params = benchmarkParams();
+  Eigen::MatrixXf slope, rough;
+  for (auto _ : state) {
+    computePlaneFitLayers(map, params, slope, rough);
+    benchmark::DoNotOptimize(slope.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_PlaneFitLayers)->Arg(200)->Arg(1024)->Unit(benchmark::kMillisecond);
+
+// The paper's literal formulas: one least-squares fit per cell over its disk.
+void BM_ReferencePlaneFitAllCells(benchmark::State& state) {
+  const ElevationMap map = benchmarkMap(static_cast<int>(state.range(0)));
+  const TerrainAnalysisParams params = benchmarkParams();
+  Eigen::MatrixXf slope(map.sizeX(), map.sizeY()), rough(map.sizeX(), map.sizeY());
+  for (auto _ : state) {
+    for (int iy = 0; iy < map.sizeY(); ++iy)
+      for (int ix = 0; ix < map.sizeX(); ++ix) {
+        const PlaneFit fit =
+            referencePlaneFit(map, map.geometry().cellCenter({ix, iy}), params.footprint_radius_m);
+        slope(ix, iy) = static_cast<float>(fit.slope_rad);
+        rough(ix, iy) = static_cast<float>(fit.roughness_m);
+      }
+    benchmark::DoNotOptimize(slope.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_ReferencePlaneFitAllCells)->Arg(200)->Unit(benchmark::kMillisecond);
+
+void BM_SockLayers(benchmark::State& state) {
+  const ElevationMap map = benchmarkMap(static_cast<int>(state.range(0)));
+  const TerrainAnalysisParams params = benchmarkParams();
+  Eigen::MatrixXf s, p;
+  MaskLayer free;
+  for (auto _ : state) {
+    computeSockLayers(map, params, s, p, free);
+    benchmark::DoNotOptimize(free.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_SockLayers)->Arg(200)->Arg(1024)->Unit(benchmark::kMillisecond);
+
+void BM_DistanceToBlocked(benchmark::State& state) {
+  const ElevationMap map = benchmarkMap(static_cast<int>(state.range(0)));
+  Eigen::MatrixXf s, p, d;
+  MaskLayer free;
+  computeSockLayers(map, benchmarkParams(), s, p, free);
+  for (auto _ : state) {
+    distanceToBlocked(free, map.resolution(), d);
+    benchmark::DoNotOptimize(d.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["blocked_share"] = static_cast<double>((free.array() == 0).count()) /
+                                    static_cast<double>(map.geometry().cellCount());
+}
+BENCHMARK(BM_DistanceToBlocked)->Arg(200)->Arg(1024)->Unit(benchmark::kMillisecond);
+
+void BM_StepHeightLayer(benchmark::State& state) {
+  const ElevationMap map = benchmarkMap(static_cast<int>(state.range(0)));
+  const TerrainAnalysisParams params = benchmarkParams();
+  Eigen::MatrixXf step;
+  for (auto _ : state) {
+    computeStepHeightLayer(map, params, step);
+    benchmark::DoNotOptimize(step.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_StepHeightLayer)->Arg(200)->Arg(1024)->Unit(benchmark::kMillisecond);
+
+std::string cpuModel() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown";
+}
+
+// Minimum over a few repetitions of one call's wall time (s), for the printed ratio.
+template <typename F>
+double bestSeconds(int repetitions, F&& call) {
+  double best = 1e30;
+  for (int i = 0; i < repetitions; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    call();
+    const auto t1 = std::chrono::steady_clock::now();
+    best = std::min(best, std::chrono::duration<double>(t1 - t0).count());
+  }
+  return best;
+}
+
+// Fast plane fit vs reference over all cells of the 200x200 map, timed back to back.
+void printSpeedRatio() {
+  const ElevationMap map = benchmarkMap(200);
+  const TerrainAnalysisParams params = benchmarkParams();
+  Eigen::MatrixXf slope, rough;
+  Eigen::MatrixXf ref_slope(map.sizeX(), map.sizeY());
+  const double fast = bestSeconds(20, [&] {
+    computePlaneFitLayers(map, params, slope, rough);
+    benchmark::DoNotOptimize(slope.data());
+  });
+  const double reference = bestSeconds(3, [&] {
+    for (int iy = 0; iy < map.sizeY(); ++iy)
+      for (int ix = 0; ix < map.sizeX(); ++ix)
+        ref_slope(ix, iy) = static_cast<float>(
+            referencePlaneFit(map, map.geometry().cellCenter({ix, iy}), params.footprint_radius_m)
+                .slope_rad);
+    benchmark::DoNotOptimize(ref_slope.data());
+  });
+  const double max_diff = (slope - ref_slope).cwiseAbs().maxCoeff();
+  std::printf(
+      "plane fit 200x200, r = 0.3 m: prefix sums %.3f ms, per-cell reference %.3f ms, "
+      "ratio %.1fx (target >= 50x); max |slope difference| %.2e rad\n",
+      fast * 1e3, reference * 1e3, reference / fast, max_diff);
+}
+
+}  // namespace
+}  // namespace terranav
+
+int main(int argc, char** argv) {
+  std::printf("build flags: %s\n", TERRANAV_BUILD_FLAGS);
+  std::printf("machine: %u hardware threads (nproc), CPU %s; all kernels single-threaded\n",
+              std::thread::hardware_concurrency(), terranav::cpuModel().c_str());
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  terranav::printSpeedRatio();
+  return 0;
+}
