@@ -62,6 +62,20 @@ void printError(const std::string& message) {
 }
 
 int runApp(CLI::App& app, int argc, char** argv) {
+  // CLI11 reports a mistyped subcommand as "a subcommand is required"; name it instead.
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string word = argv[1];
+    std::string valid;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known = known || sub->check_name(word);
+      valid += (valid.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      printError("unknown subcommand '" + word + "'; valid subcommands: " + valid);
+      return kExitInputError;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

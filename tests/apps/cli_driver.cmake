@@ -134,9 +134,11 @@ if(CASE STREQUAL "help")
       message(FATAL_ERROR "analyze --help lacks ${option}")
     endif()
   endforeach()
-  # No subcommand is an error.
+  # No subcommand, or an unknown one, is an error.
   run(2)
   expect_one_error_line("subcommand")
+  run(2 rendr x.asc)
+  expect_one_error_line("rendr" "render")
 
 elseif(CASE STREQUAL "render_map")
   run(0 render "${MAP}" -o "${WORK_DIR}/out/small.png" --width 400 --untraversable)

@@ -1,0 +1,116 @@
+#include "terranav/viz/map_figure.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "terranav/core/error.hpp"
+
+namespace terranav::viz {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A tilted plane z = 0.1 x on a 6 x 4 m grid: the elevation rises to the east.
+ElevationMap tiltedPlane() {
+  GridGeometry g;
+  g.origin = Eigen::Vector2d(-3.0, -2.0);
+  g.resolution = 0.1;
+  g.size_x = 60;
+  g.size_y = 40;
+  Eigen::MatrixXf z(g.size_x, g.size_y);
+  for (int iy = 0; iy < g.size_y; ++iy) {
+    for (int ix = 0; ix < g.size_x; ++ix)
+      z(ix, iy) = static_cast<float>(0.1 * g.cellCenter({ix, iy}).x());
+  }
+  return ElevationMap(g, z);
+}
+
+RasterImage render(Figure& figure, const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / "terranav_map_figure_test";
+  fs::create_directories(dir);
+  const std::string file = (dir / (name + ".png")).string();
+  figure.writePng(file);
+  return readPng(file);
+}
+
+TEST(MapFigureTest, ElevationColoursFollowHeightAndTheColourBar) {
+  const ElevationMap map = tiltedPlane();
+  LayerFigureSpec spec;
+  spec.title = "plane";
+  spec.colour_bar_label = "elevation [m]";
+  spec.width_px = 600;
+  Figure figure = elevationFigure(map, spec);
+  const RasterImage image = render(figure, "plane");
+  EXPECT_EQ(image.width, 600);
+  EXPECT_EQ(image.height, figure.heightPx());
+  // A uniform slope is shaded uniformly, so luminance rises from west to east with the height.
+  const Eigen::Vector2d west = figure.worldToPixel({-2.5, 0.0});
+  const Eigen::Vector2d middle = figure.worldToPixel({0.0, 0.0});
+  const Eigen::Vector2d east = figure.worldToPixel({2.5, 0.0});
+  const double y_west = relativeLuminance(image.pixel(int(west.x()), int(west.y())));
+  const double y_mid = relativeLuminance(image.pixel(int(middle.x()), int(middle.y())));
+  const double y_east = relativeLuminance(image.pixel(int(east.x()), int(east.y())));
+  EXPECT_LT(y_west, y_mid);
+  EXPECT_LT(y_mid, y_east);
+  // Along y (constant height) the colour does not change.
+  const Eigen::Vector2d north = figure.worldToPixel({0.0, 1.5});
+  const Rgba a = image.pixel(int(middle.x()), int(middle.y()));
+  const Rgba b = image.pixel(int(north.x()), int(north.y()));
+  EXPECT_NEAR(a.r, b.r, 0.01);
+  EXPECT_NEAR(a.g, b.g, 0.01);
+  EXPECT_NEAR(a.b, b.b, 0.01);
+}
+
+TEST(MapFigureTest, FixedRangeAndNoColourBar) {
+  const ElevationMap map = tiltedPlane();
+  LayerFigureSpec with_bar;
+  with_bar.colour_bar_label = "elevation [m]";
+  with_bar.width_px = 500;
+  LayerFigureSpec without_bar = with_bar;
+  without_bar.colour_bar_label.clear();
+  without_bar.colormap = "grey";
+  without_bar.range = ValueRange{-1.0, 1.0};
+  Figure a = layerFigure(map.elevation(), map.geometry(), with_bar);
+  Figure b = layerFigure(map.elevation(), map.geometry(), without_bar);
+  // Without a colour bar the plot gets the room: it is wider, and so is the figure taller.
+  EXPECT_GT(b.plotArea().width, a.plotArea().width);
+  EXPECT_GT(b.heightPx(), a.heightPx());
+  // Grey over [-1, 1]: heights -0.3 .. 0.3 stay mid grey, not the full black-to-white ramp.
+  const RasterImage image = render(b, "grey_fixed");
+  const Eigen::Vector2d west = b.worldToPixel({-2.95, 0.0});
+  const Rgba c = image.pixel(int(west.x()) + 1, int(west.y()));
+  EXPECT_NEAR(relativeLuminance(c), 0.35, 0.05);
+  EXPECT_THROW(
+      {
+        LayerFigureSpec bad = with_bar;
+        bad.colormap = "nope";
+        layerFigure(map.elevation(), map.geometry(), bad);
+      },
+      InputError);
+}
+
+TEST(MapFigureTest, TasksAreGreenStartsAndRedGoalsWithLegend) {
+  const ElevationMap map = tiltedPlane();
+  LayerFigureSpec spec;
+  spec.width_px = 600;
+  Figure figure = elevationFigure(map, spec);
+  std::vector<NavTask> tasks(1);
+  tasks[0].start = {-2.0, -1.0, 0.0};
+  tasks[0].goal = {2.0, 1.0, 0.0};
+  drawTasks(figure, tasks);
+  EXPECT_EQ(figure.legendEntryCount(), 2);
+  const RasterImage image = render(figure, "tasks");
+  const Eigen::Vector2d s = figure.worldToPixel({-2.0, -1.0});
+  const Eigen::Vector2d g = figure.worldToPixel({2.0, 1.0});
+  const Rgba start = image.pixel(int(s.x()), int(s.y()));
+  const Rgba goal = image.pixel(int(g.x()), int(g.y()));
+  EXPECT_GT(start.g, 0.4);
+  EXPECT_LT(start.r, 0.1);
+  EXPECT_GT(goal.r, 0.8);
+  EXPECT_LT(goal.g, 0.2);
+}
+
+}  // namespace
+}  // namespace terranav::viz
