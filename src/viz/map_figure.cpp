@@ -36,7 +36,19 @@ void drawTasks(Figure& figure, const std::vector<NavTask>& tasks) {
   const MarkerStyle start = startMarkerStyle();
   const MarkerStyle goal = goalMarkerStyle();
   for (const auto& task : tasks) figure.drawMarker(task.start.position(), start);
-  for (const auto& task : tasks) figure.drawMarker(task.goal.position(), goal);
+  // A goal on top of a start (tasks chained along a route) is drawn smaller, so the green ring
+  // of the start stays visible around it.
+  MarkerStyle small_goal = goal;
+  small_goal.radius_px = 0.6 * goal.radius_px;
+  const double overlap_px = 0.5 * start.radius_px * figure.scale();
+  for (const auto& task : tasks) {
+    const Eigen::Vector2d g = figure.worldToPixel(task.goal.position());
+    bool on_start = false;
+    for (const auto& other : tasks) {
+      on_start = on_start || (figure.worldToPixel(other.start.position()) - g).norm() < overlap_px;
+    }
+    figure.drawMarker(task.goal.position(), on_start ? small_goal : goal);
+  }
   figure.addLegendEntry("start", start);
   figure.addLegendEntry("goal", goal);
 }

@@ -33,7 +33,8 @@ Figure elevationFigure(const ElevationMap& map, const LayerFigureSpec& spec,
 MarkerStyle startMarkerStyle();
 MarkerStyle goalMarkerStyle();
 
-/// Draws the start and goal markers of tasks (goals over starts) and adds two legend entries.
+/// Draws the start and goal markers of tasks (goals over starts, smaller where a goal sits on a
+/// start) and adds two legend entries.
 void drawTasks(Figure& figure, const std::vector<NavTask>& tasks);
 
 }  // namespace terranav::viz
