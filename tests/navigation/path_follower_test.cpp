@@ -1,0 +1,150 @@
+// Path following under the authors' protocol on analytic maps: a cone is driven around, pits
+// are avoided under Slope-Roughness, runs are reproducible, bad tasks are rejected.
+
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "terranav/core/error.hpp"
+#include "terranav/costs/terrain_cost_model.hpp"
+#include "terranav/costs/trajectory_cost.hpp"
+#include "terranav/navigation/path_follower.hpp"
+#include "terranav/terrain/terrain_analysis.hpp"
+
+namespace terranav {
+namespace {
+
+ControllerPreset preset(const std::string& name) {
+  return loadControllerPreset(std::string(TERRANAV_SOURCE_DIR) + "/scenarios/controllers/" + name +
+                              ".yaml");
+}
+
+/// The paper's map 1 in closed form: 10 x 10 m centred on 0, truncated cone of base radius
+/// 3.5 m, top radius 1.5 m, height 2.5 m.
+ElevationMap coneMap() {
+  GridGeometry g;
+  g.origin = {-5.0, -5.0};
+  g.resolution = 0.05;
+  g.size_x = g.size_y = 200;
+  ElevationMap map(g, Eigen::MatrixXf::Zero(200, 200));
+  for (int ix = 0; ix < 200; ++ix) {
+    for (int iy = 0; iy < 200; ++iy) {
+      const double r = g.cellCenter({ix, iy}).norm();
+      map.at(ix, iy) = static_cast<float>(2.5 * std::clamp((3.5 - r) / 2.0, 0.0, 1.0));
+    }
+  }
+  return map;
+}
+
+/// 12 x 5 m flat map centred on 0 with a 0.5 x 2.5 m pit, 0.05 m deep, across the x axis.
+ElevationMap pitMap() {
+  GridGeometry g;
+  g.origin = {-6.0, -2.5};
+  g.resolution = 0.05;
+  g.size_x = 240;
+  g.size_y = 100;
+  ElevationMap map(g, Eigen::MatrixXf::Zero(240, 100));
+  for (int ix = 0; ix < 240; ++ix) {
+    for (int iy = 0; iy < 100; ++iy) {
+      const Eigen::Vector2d c = g.cellCenter({ix, iy});
+      if (std::abs(c.x()) < 0.25 && std::abs(c.y()) < 1.25) map.at(ix, iy) = -0.05f;
+    }
+  }
+  return map;
+}
+
+struct World {
+  ElevationMap map;
+  TerrainLayers layers;
+  ControllerPreset p;
+  std::unique_ptr<TerrainCostModel> terrain;
+  std::unique_ptr<TrajectoryCost> cost;
+  std::unique_ptr<PoseValidity> validity;
+  World(ElevationMap m, const std::string& preset_name)
+      : map(std::move(m)), p(preset(preset_name)) {
+    layers = analyzeTerrain(map, p.terrain);
+    terrain = std::make_unique<TerrainCostModel>(map, layers, p.costs);
+    cost = std::make_unique<TrajectoryCost>(*terrain);
+    validity = std::make_unique<PoseValidity>(map, layers, RobotParams{});
+  }
+  FollowResult run(const NavTask& task, std::uint64_t seed = 3) const {
+    MppiParams params = p.mppi;
+    params.seed = seed;
+    MppiController c(*cost, params);
+    return followTask(c, *validity, task);
+  }
+};
+
+TEST(PathFollower, StraightPathOnFlatMapReachesTheGoal) {
+  GridGeometry g;
+  g.resolution = 0.05;
+  g.size_x = 160;
+  g.size_y = 60;
+  const World w(ElevationMap(g, Eigen::MatrixXf::Zero(160, 60)), "authors_sr");
+  const FollowResult r = w.run({0, {0.5, 1.5, 0.0}, {7.5, 1.5, 0.0}});
+  EXPECT_EQ(r.status, FollowStatus::kReached);
+  EXPECT_TRUE(r.safe);
+  EXPECT_LE(r.final_distance_m, 0.3);
+  // 6.7 m to the tolerance circle at <= 0.5 m/s: at least 134 steps, and not much longer.
+  EXPECT_GE(r.steps, 134);
+  EXPECT_LT(r.path_length_m, 7.0 * 1.05);
+  EXPECT_EQ(r.control_time_s.size(), static_cast<std::size_t>(r.steps));
+}
+
+TEST(PathFollower, ConeIsDrivenAroundNeverOver) {
+  for (const char* name : {"authors_st", "authors_sr"}) {
+    const World w(coneMap(), name);
+    const FollowResult r = w.run({1, {4.5, 0.0, M_PI}, {-4.5, -0.5, M_PI}});
+    EXPECT_EQ(r.status, FollowStatus::kReached) << name;
+    double highest = 0.0;
+    for (const Pose2& p : r.trajectory) highest = std::max(highest, *w.map.heightAt(p.position()));
+    EXPECT_LT(highest, 0.05) << name;  // the flank starts at r = 3.5 m
+    // Around, not through: the detour is longer than the 9 m straight line.
+    EXPECT_GT(r.path_length_m, 10.0) << name;
+  }
+}
+
+TEST(PathFollower, PitsAreAvoidedUnderSlopeRoughness) {
+  // A pit square across the line is a local minimum for the authors' preset (it stops in
+  // front of it, as in their two failures); the tuned preset's arc sequences find the detour.
+  const World w(pitMap(), "terranav_sr");
+  const FollowResult r = w.run({2, {-4.0, 0.1, 0.0}, {4.0, 0.1, 0.0}});
+  EXPECT_EQ(r.status, FollowStatus::kReached);
+  EXPECT_TRUE(r.safe) << r.first_fault;
+  for (const Pose2& p : r.trajectory) {
+    const bool over_pit = std::abs(p.x) < 0.25 && std::abs(p.y) < 1.25;
+    EXPECT_FALSE(over_pit) << p.x << " " << p.y;
+  }
+}
+
+TEST(PathFollower, SameSeedGivesTheIdenticalTrajectory) {
+  const World w(pitMap(), "authors_st");
+  const NavTask task{3, {-4.0, -1.0, 0.3}, {3.0, 1.0, 0.0}};
+  const FollowResult a = w.run(task, 11), b = w.run(task, 11);
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  for (std::size_t i = 0; i < a.trajectory.size(); ++i) {
+    EXPECT_EQ(a.trajectory[i].x, b.trajectory[i].x);
+    EXPECT_EQ(a.trajectory[i].y, b.trajectory[i].y);
+    EXPECT_EQ(a.trajectory[i].yaw, b.trajectory[i].yaw);
+  }
+  const FollowResult c = w.run(task, 12);
+  EXPECT_NE(c.trajectory[20].x, a.trajectory[20].x);
+}
+
+TEST(PathFollower, GoalOffTheMapIsAnInputError) {
+  const World w(pitMap(), "authors_sr");
+  try {
+    w.run({7, {-4.0, 0.0, 0.0}, {9.0, 0.0, 0.0}});
+    FAIL() << "goal off the map accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("task 7"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("goal"), std::string::npos) << e.what();
+  }
+  FollowOptions bad;
+  bad.max_steps = 0;
+  EXPECT_THROW(bad.validate(), InputError);
+}
+
+}  // namespace
+}  // namespace terranav

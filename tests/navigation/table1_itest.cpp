@@ -1,0 +1,102 @@
+// The Table 1 runner on a small subset: files written, resume, thread-count independence, and
+// the authors' results files read back to their published figures.
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "terranav/core/atomic_file.hpp"
+#include "terranav/core/error.hpp"
+#include "terranav/navigation/table1.hpp"
+
+namespace terranav {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// tasks.csv without the two control-time columns (wall time differs between runs).
+std::string withoutTimes(const std::string& csv) {
+  std::stringstream in(csv);
+  std::string out, line;
+  while (std::getline(in, line)) out += line.substr(0, line.rfind(',', line.rfind(',') - 1)) + "\n";
+  return out;
+}
+
+Table1Options smallRun(const std::string& out, int threads) {
+  Table1Options o;
+  o.source_dir = TERRANAV_SOURCE_DIR;
+  o.output_dir = out;
+  o.maps = {"cone"};
+  o.methods = {"SR", "ST"};
+  o.tasks = 2;
+  o.threads = threads;
+  o.run_info.command = "terranav bench table1 --maps cone --methods SR,ST --tasks 2";
+  return o;
+}
+
+TEST(Table1, SmallRunWritesResumesAndIgnoresThreadCount) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("terranav_table1_itest_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  std::ostringstream progress;
+  const Table1Summary first = runTable1(smallRun((dir / "a").string(), 2), progress);
+  EXPECT_EQ(first.runs, 4);
+  EXPECT_EQ(first.computed, 4);
+  for (const char* f : {"table1.md", "tasks.csv", "cone.png", "config/SR.yaml", "config/ST.yaml"})
+    EXPECT_TRUE(fs::exists(dir / "a" / f)) << f;
+  const std::string csv = readFile((dir / "a" / "tasks.csv").string());
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
+  EXPECT_NE(first.markdown.find("| procedural cone | SR |"), std::string::npos) << first.markdown;
+  EXPECT_NE(progress.str().find("4/4 done"), std::string::npos) << progress.str();
+
+  const Table1Summary again = runTable1(smallRun((dir / "a").string(), 2), progress);
+  EXPECT_EQ(again.resumed, 4);
+  EXPECT_EQ(again.computed, 0);
+  EXPECT_EQ(readFile((dir / "a" / "tasks.csv").string()), csv);
+
+  const Table1Summary single = runTable1(smallRun((dir / "b").string(), 1), progress);
+  EXPECT_EQ(single.computed, 4);
+  EXPECT_EQ(withoutTimes(readFile((dir / "b" / "tasks.csv").string())), withoutTimes(csv));
+  fs::remove_all(dir);
+}
+
+TEST(Table1, UnknownIdsAreInputErrors) {
+  Table1Options o = smallRun("/tmp/unused", 1);
+  o.maps = {"map9"};
+  EXPECT_THROW(o.validate(), InputError);
+  o = smallRun("/tmp/unused", 1);
+  o.methods = {"XY"};
+  EXPECT_THROW(o.validate(), InputError);
+}
+
+TEST(Table1, AuthorsResultsFilesReadBack) {
+  const char* env = std::getenv("TERRANAV_AUTHORS_DATA");
+  if (!env || !*env)
+    GTEST_SKIP() << "TERRANAV_AUTHORS_DATA is empty: the authors' folder is absent";
+  const std::string dir = std::string(env) + "/results/";
+  const AuthorsTaskResult r = readAuthorsTaskResult(dir + "map_1_sr_result_task_0.txt");
+  EXPECT_TRUE(r.reached);
+  EXPECT_EQ(r.steps, 329);  // 331 lines: 329 poses, True, the time
+  EXPECT_NEAR(r.control_time_s, 0.0666177, 1e-7);
+  // Their README's figure: map 1, SR, mean path length 11.18 m over 100 successes.
+  double length = 0.0;
+  int solved = 0;
+  for (int k = 0; k < 100; ++k) {
+    const AuthorsTaskResult t =
+        readAuthorsTaskResult(dir + "map_1_sr_result_task_" + std::to_string(k) + ".txt");
+    if (!t.reached) continue;
+    ++solved;
+    length += t.path_length_m;
+  }
+  EXPECT_EQ(solved, 100);
+  EXPECT_NEAR(length / solved, 11.18, 0.005);
+}
+
+}  // namespace
+}  // namespace terranav
