@@ -3,9 +3,10 @@
 // prefix-sum plane fit against the per-cell reference fit over all cells of the same 200x200 map,
 // measured side by side in this run; the ratio is printed at the end.
 
-#include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <string>
 #include <thread>
@@ -151,15 +152,16 @@ std::string cpuModel() {
   return "unknown";
 }
 
-// Minimum over a few repetitions of one call's wall time (s), for the printed ratio.
+// Minimum over a few repetitions of one call's CPU time (s) of this process (the kernels are
+// single-threaded), so other load on a shared machine does not skew the printed ratio.
 template <typename F>
-double bestSeconds(int repetitions, F&& call) {
+double bestCpuSeconds(int repetitions, F&& call) {
   double best = 1e30;
   for (int i = 0; i < repetitions; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t t0 = std::clock();
     call();
-    const auto t1 = std::chrono::steady_clock::now();
-    best = std::min(best, std::chrono::duration<double>(t1 - t0).count());
+    const std::clock_t t1 = std::clock();
+    best = std::min(best, static_cast<double>(t1 - t0) / CLOCKS_PER_SEC);
   }
   return best;
 }
@@ -170,11 +172,11 @@ void printSpeedRatio() {
   const TerrainAnalysisParams params = benchmarkParams();
   Eigen::MatrixXf slope, rough;
   Eigen::MatrixXf ref_slope(map.sizeX(), map.sizeY());
-  const double fast = bestSeconds(20, [&] {
+  const double fast = bestCpuSeconds(20, [&] {
     computePlaneFitLayers(map, params, slope, rough);
     benchmark::DoNotOptimize(slope.data());
   });
-  const double reference = bestSeconds(3, [&] {
+  const double reference = bestCpuSeconds(3, [&] {
     for (int iy = 0; iy < map.sizeY(); ++iy)
       for (int ix = 0; ix < map.sizeX(); ++ix)
         ref_slope(ix, iy) = static_cast<float>(
@@ -184,8 +186,8 @@ void printSpeedRatio() {
   });
   const double max_diff = (slope - ref_slope).cwiseAbs().maxCoeff();
   std::printf(
-      "plane fit 200x200, r = 0.3 m: prefix sums %.3f ms, per-cell reference %.3f ms, "
-      "ratio %.1fx (target >= 50x); max |slope difference| %.2e rad\n",
+      "plane fit 200x200, r = 0.3 m, best CPU time: prefix sums %.3f ms, per-cell reference "
+      "%.3f ms, ratio %.1fx (target >= 50x); max |slope difference| %.2e rad\n",
       fast * 1e3, reference * 1e3, reference / fast, max_diff);
 }
 

@@ -635,7 +635,7 @@ void distanceToBlocked(const MaskLayer& free_mask, double resolution, Eigen::Mat
 
   // Pass 2, along x per row: lower envelope of the parabolas (ix - q)^2 + g(q)^2
   // (Felzenszwalb and Huttenlocher 2012), linear in the row length; then metres.
-  std::vector<double> f(nx), bound(nx + 1);
+  std::vector<double> f(nx), h(nx), bound(nx + 1);
   std::vector<int> vertex(nx);
   const float inf = std::numeric_limits<float>::infinity();
   for (int iy = 0; iy < ny; ++iy) {
@@ -647,20 +647,19 @@ void distanceToBlocked(const MaskLayer& free_mask, double resolution, Eigen::Mat
       if (k < 0) {
         k = 0;
         vertex[0] = q;
+        h[0] = f[q] + static_cast<double>(q) * q;
         bound[0] = -kInf;
         bound[1] = kInf;
         continue;
       }
-      double s;
-      while (true) {
-        const int v = vertex[k];
-        s = ((f[q] + static_cast<double>(q) * q) - (f[v] + static_cast<double>(v) * v)) /
-            (2.0 * (q - v));
-        if (s > bound[k]) break;
-        --k;  // bound[0] is -inf, so k stays >= 0
-      }
+      // Intersection of parabolas q and v: s = (h(q) - h(v)) / (2 (q - v)), h(i) = f(i) + i^2.
+      // Popping tests s <= bound[k] as h(q) - h(v) <= bound[k] 2 (q - v) (no division).
+      const double hq = f[q] + static_cast<double>(q) * q;
+      while (hq - h[k] <= bound[k] * (2.0 * (q - vertex[k]))) --k;  // bound[0] = -inf: k >= 0
+      const double s = (hq - h[k]) / (2.0 * (q - vertex[k]));
       ++k;
       vertex[k] = q;
+      h[k] = hq;
       bound[k] = s;
       bound[k + 1] = kInf;
     }
@@ -669,10 +668,11 @@ void distanceToBlocked(const MaskLayer& free_mask, double resolution, Eigen::Mat
       continue;
     }
     int j = 0;
-    for (int q = 0; q < nx; ++q) {
-      while (bound[j + 1] < q) ++j;
-      const double dq = q - vertex[j];
-      row[q] = static_cast<float>(dq * dq + f[vertex[j]]);  // squared distance, cells^2
+    double qd = 0.0;
+    for (int q = 0; q < nx; ++q, qd += 1.0) {
+      while (bound[j + 1] < qd) ++j;
+      const double dq = qd - vertex[j];
+      row[q] = static_cast<float>(dq * dq + (h[j] - static_cast<double>(vertex[j]) * vertex[j]));
     }
     Eigen::Map<Eigen::ArrayXf> squared(row, nx);
     squared = squared.sqrt() * static_cast<float>(resolution);

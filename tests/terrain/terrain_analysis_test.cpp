@@ -247,7 +247,7 @@ TEST(TerrainAnalysis, StepHeightEqualsBruteForceOverTheDisk) {
 
 TEST(TerrainAnalysis, PrefixSumFitEqualsReferenceOnEveryCell) {
   const auto map = roughMap(41, 29, 0.05, 11);
-  for (const double radius : {0.3, 0.17, 0.06}) {
+  for (const double radius : {0.3, 0.17, 0.06, 0.7}) {
     Eigen::MatrixXf slope, rough;
     computePlaneFitLayers(map, paramsWithRadius(radius), slope, rough);
     for (int iy = 0; iy < map.sizeY(); ++iy)
