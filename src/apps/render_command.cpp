@@ -88,7 +88,7 @@ void runRender(const RenderOptions& o) {
     figure.addLegendEntry(std::filesystem::path(o.paths[i]).stem().string(), style);
   }
   if (!tasks.empty()) viz::drawTasks(figure, tasks);
-  figure.writePng(o.output);
+  figure.write(o.output);
   std::cout << "wrote " << o.output << " (" << figure.widthPx() << " x " << figure.heightPx()
             << " px; " << map.sizeX() << " x " << map.sizeY() << " cells";
   if (!tasks.empty()) std::cout << ", " << tasks.size() << " task(s)";
@@ -103,7 +103,9 @@ void addRenderCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "render", "Render a map or scenario: elevation with hillshade, colour bar, axes, overlays");
   addInputArgument(*cmd, o->input);
-  cmd->add_option("-o,--output", o->output, "Output PNG file")->required()->type_name("FILE.png");
+  cmd->add_option("-o,--output", o->output, "Output figure (.png; .svg and .pdf also work)")
+      ->required()
+      ->type_name("FILE.png");
   cmd->add_flag("--untraversable", o->untraversable,
                 "Overlay untraversable cells (terrain analysis with default parameters)");
   cmd->add_flag("--tasks", o->tasks, "Mark the start (green) and goal (red) of every task");

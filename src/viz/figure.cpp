@@ -1,10 +1,14 @@
 #include "terranav/viz/figure.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
 #include <cairo.h>
 
 #include "terranav/core/atomic_file.hpp"
@@ -356,7 +360,10 @@ Figure::Figure(const GridGeometry& geometry, const FigureOptions& options)
   f.width = options.width_px;
   f.height = static_cast<int>(std::ceil(top + plot_h + bottom));
   f.plot = {std::round(left), std::round(top), plot_w, plot_h};
-  f.surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, f.width, f.height);
+  // Drawing is recorded, then replayed into a PNG image or an SVG/PDF document on output.
+  const cairo_rectangle_t extents{0.0, 0.0, static_cast<double>(f.width),
+                                  static_cast<double>(f.height)};
+  f.surface = cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, &extents);
   f.cr = cairo_create(f.surface);
   cairo_set_source_rgb(f.cr, 1.0, 1.0, 1.0);
   cairo_paint(f.cr);
@@ -614,15 +621,59 @@ int Figure::legendEntryCount() const { return static_cast<int>(impl_->legend.siz
 std::string Figure::encodePng() {
   impl_->drawLegend();
   cairo_surface_flush(impl_->surface);
+  cairo_surface_t* image =
+      cairo_image_surface_create(CAIRO_FORMAT_ARGB32, impl_->width, impl_->height);
+  cairo_t* cr = cairo_create(image);
+  cairo_set_source_surface(cr, impl_->surface, 0.0, 0.0);
+  cairo_paint(cr);
+  cairo_destroy(cr);
   std::string bytes;
-  const cairo_status_t status =
-      cairo_surface_write_to_png_stream(impl_->surface, appendToString, &bytes);
+  const cairo_status_t status = cairo_surface_write_to_png_stream(image, appendToString, &bytes);
+  cairo_surface_destroy(image);
   TERRANAV_REQUIRE(status == CAIRO_STATUS_SUCCESS, "figure", "png", "PNG encoding failed",
                    cairo_status_to_string(status));
   return bytes;
 }
 
+std::string Figure::encodeVector(const std::string& format) {
+  TERRANAV_REQUIRE(format == "svg" || format == "pdf", "figure", "format", "expected svg or pdf",
+                   format);
+  impl_->drawLegend();
+  cairo_surface_flush(impl_->surface);
+  std::string bytes;
+  // One figure pixel = one point, so the document has the PNG's proportions.
+  cairo_surface_t* document =
+      format == "svg"
+          ? cairo_svg_surface_create_for_stream(appendToString, &bytes, impl_->width, impl_->height)
+          : cairo_pdf_surface_create_for_stream(appendToString, &bytes, impl_->width,
+                                                impl_->height);
+  cairo_t* cr = cairo_create(document);
+  cairo_set_source_surface(cr, impl_->surface, 0.0, 0.0);
+  cairo_paint(cr);
+  cairo_show_page(cr);
+  cairo_destroy(cr);
+  cairo_surface_finish(document);  // flushes the whole document into `bytes`
+  const cairo_status_t status = cairo_surface_status(document);
+  cairo_surface_destroy(document);
+  TERRANAV_REQUIRE(status == CAIRO_STATUS_SUCCESS, "figure", format, "document encoding failed",
+                   cairo_status_to_string(status));
+  return bytes;
+}
+
 void Figure::writePng(const std::string& path) { writeFileAtomically(path, encodePng()); }
+
+void Figure::write(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".png") {
+    writePng(path);
+  } else if (ext == ".svg" || ext == ".pdf") {
+    writeFileAtomically(path, encodeVector(ext.substr(1)));
+  } else {
+    throwInputError(path, "output", "unknown figure format; expected .png, .svg or .pdf", ext);
+  }
+}
 
 Rgba RasterImage::pixel(int x, int y) const {
   const std::size_t i = (static_cast<std::size_t>(y) * width + x) * 4;

@@ -218,6 +218,35 @@ TEST(FigureTest, LegendTitleAxesAndColourBarPaintOutsideAndInside) {
   EXPECT_GT(dark, 20);
 }
 
+TEST(FigureTest, VectorDocumentsAndFormatByExtension) {
+  const GridGeometry g = geometry10x5();
+  Figure figure(g, {500});
+  figure.drawLayer(Eigen::MatrixXf::Zero(g.size_x, g.size_y), Colormap::byName("grey"), {0, 1});
+  figure.drawPolyline({{-4.0, 0.0}, {4.0, 0.0}}, LineStyle{});
+  figure.addLegendEntry("line", LineStyle{});
+  const std::string svg = figure.encodeVector("svg");
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("width=\"500"), std::string::npos);
+  const std::string pdf = figure.encodeVector("pdf");
+  EXPECT_EQ(pdf.rfind("%PDF", 0), 0u);
+  EXPECT_THROW(figure.encodeVector("bmp"), InputError);
+
+  const fs::path dir = tempDir("formats");
+  figure.write((dir / "f.svg").string());
+  figure.write((dir / "f.PDF").string());
+  figure.write((dir / "f.png").string());
+  EXPECT_TRUE(fs::exists(dir / "f.svg"));
+  EXPECT_TRUE(fs::exists(dir / "f.PDF"));
+  EXPECT_EQ(readPng((dir / "f.png").string()).width, 500);
+  try {
+    figure.write((dir / "f.bmp").string());
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("f.bmp"), std::string::npos);
+  }
+  EXPECT_FALSE(fs::exists(dir / "f.bmp"));
+}
+
 TEST(HillshadeTest, FlatIsOneAndSlopesFacingTheLightAreBrighter) {
   const int n = 20;
   const double res = 0.1;

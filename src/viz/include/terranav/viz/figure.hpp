@@ -1,8 +1,8 @@
 #pragma once
 // Map figures: a canvas that maps world metres (map frame: x right, y up) of one grid to pixels
 // and draws raster layers (colour map, hillshade, masks), markers, polylines, a colour bar, axes
-// with metre ticks, a title and a legend; the result is written as PNG atomically. Cairo stays
-// inside the implementation.
+// with metre ticks, a title and a legend; the result is written atomically as PNG (or SVG/PDF).
+// Cairo stays inside the implementation.
 
 #include <cstdint>
 #include <memory>
@@ -133,6 +133,11 @@ class Figure {
   std::string encodePng();
   /// encodePng() written atomically to `path` (temporary file, then rename).
   void writePng(const std::string& path);
+  /// Draws the legend (as encodePng) and encodes the figure as an "svg" or "pdf" document whose
+  /// page measures widthPx() x heightPx() points; raster layers are embedded as images.
+  std::string encodeVector(const std::string& format);
+  /// Writes atomically in the format named by the extension: .png, .svg or .pdf.
+  void write(const std::string& path);
 
  private:
   struct Impl;
