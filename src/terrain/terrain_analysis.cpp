@@ -16,21 +16,25 @@ namespace {
 constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Largest integer k >= 0 with k * k <= limit (limit >= 0), exact despite sqrt rounding.
-int floorSqrt(double limit) {
+// Largest integer k >= 0 with k * k <= limit (limit >= 0), exact despite sqrt rounding, but at
+// most cap.
+int floorSqrt(double limit, int cap) {
+  if (std::sqrt(limit) >= cap) return cap;
   int k = static_cast<int>(std::floor(std::sqrt(limit)));
-  while (static_cast<double>(k + 1) * (k + 1) <= limit) ++k;
+  while (k < cap && static_cast<double>(k + 1) * (k + 1) <= limit) ++k;
   while (k > 0 && static_cast<double>(k) * k > limit) --k;
   return k;
 }
 
 // Exact disk of cell centres: row offset dy (|dy| <= R) holds the offsets |dx| <= half[|dy|],
-// i.e. dx^2 + dy^2 <= (r / res)^2 (with kDiskRadiusSlack). half.size() == R + 1.
-std::vector<int> diskHalfWidths(double radius_cells) {
+// i.e. dx^2 + dy^2 <= (r / res)^2 (with kDiskRadiusSlack). half.size() == R + 1. Offsets are
+// capped at the map's larger size: a disk wider than the map is clipped to it anyway.
+std::vector<int> diskHalfWidths(double radius_cells, const GridGeometry& geometry) {
+  const int cap = std::max(geometry.size_x, geometry.size_y);
   const double limit = radius_cells * radius_cells * (1.0 + kDiskRadiusSlack);
-  const int r = floorSqrt(limit);
+  const int r = floorSqrt(limit, cap);
   std::vector<int> half(r + 1);
-  for (int dy = 0; dy <= r; ++dy) half[dy] = floorSqrt(limit - static_cast<double>(dy) * dy);
+  for (int dy = 0; dy <= r; ++dy) half[dy] = floorSqrt(limit - static_cast<double>(dy) * dy, cap);
   return half;
 }
 
@@ -403,7 +407,7 @@ void computePlaneFitLayers(const ElevationMap& map, const TerrainAnalysisParams&
     return;
   }
 
-  const std::vector<int> half = diskHalfWidths(params.radiusCells(res));
+  const std::vector<int> half = diskHalfWidths(params.radiusCells(res), map.geometry());
   const int r = static_cast<int>(half.size()) - 1;
   const bool has_unknown = summary.known < map.geometry().cellCount();
   const bool allow_unknown = params.unknown_is_traversable;
@@ -534,7 +538,8 @@ void computeStepHeightLayer(const ElevationMap& map, const TerrainAnalysisParams
   const int nx = map.sizeX();
   const int ny = map.sizeY();
   step_height_m.resize(nx, ny);
-  const std::vector<int> half = diskHalfWidths(params.radiusCells(map.resolution()));
+  const std::vector<int> half =
+      diskHalfWidths(params.radiusCells(map.resolution()), map.geometry());
   const int r = static_cast<int>(half.size()) - 1;
   const int widths = half[0] + 1;  // half-widths 0..half[0] (half[0] = r)
   const float lowest = -std::numeric_limits<float>::infinity();

@@ -60,14 +60,17 @@ TEST(TerrainAnalysis, TiltedPlaneGivesExactSlopeAndZeroRoughnessEverywhere) {
   const double a = 0.3, b = -0.12;
   const auto map =
       makeMap(60, 40, 0.05, {-1.3, 0.7}, [&](double x, double y) { return a * x + b * y + 0.4; });
-  Eigen::MatrixXf slope, rough;
-  computePlaneFitLayers(map, paramsWithRadius(0.3), slope, rough);
   const double expected = std::atan(std::hypot(a, b));
-  for (int iy = 0; iy < map.sizeY(); ++iy)
-    for (int ix = 0; ix < map.sizeX(); ++ix) {  // border cells (truncated disks) included
-      ASSERT_NEAR(slope(ix, iy), expected, 1e-5) << ix << "," << iy;
-      ASSERT_NEAR(rough(ix, iy), 0.0, 1e-5) << ix << "," << iy;
-    }
+  // 1e6 m: every disk is the whole map.
+  for (const double radius : {0.3, 0.17, 1e6}) {
+    Eigen::MatrixXf slope, rough;
+    computePlaneFitLayers(map, paramsWithRadius(radius), slope, rough);
+    for (int iy = 0; iy < map.sizeY(); ++iy)
+      for (int ix = 0; ix < map.sizeX(); ++ix) {  // border cells (truncated disks) included
+        ASSERT_NEAR(slope(ix, iy), expected, 1e-5) << radius << " " << ix << "," << iy;
+        ASSERT_NEAR(rough(ix, iy), 0.0, 1e-5) << radius << " " << ix << "," << iy;
+      }
+  }
 }
 
 TEST(TerrainAnalysis, SockSeparatesTheXAndYDifferences) {
