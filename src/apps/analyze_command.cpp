@@ -187,7 +187,12 @@ void runAnalyze(const AnalyzeOptions& o) {
             << (dist.count > 0 ? "max " + fixed(dist.max, 2) + " m"
                                : std::string("+inf (no untraversable cell)"))
             << "\n"
-            << "analysis time: " << fixed(analysis_ms, 1) << " ms\n";
+            << "analysis time: " << fixed(analysis_ms, analysis_ms < 10.0 ? 3 : 1) << " ms\n";
+  if (slope.count == 0 && known > 0) {
+    std::cout << "note: no plane fit anywhere: the disk of radius "
+              << fixed(o.params.footprint_radius_m, 3) << " m holds fewer than 3 known cells at "
+              << fixed(g.resolution, 3) << " m resolution (raise --radius)\n";
+  }
   if (!o.export_dir.empty()) {
     std::cout << "export to " << o.export_dir << ":\n";
     exportLayers(o, name, map, layers);

@@ -78,7 +78,9 @@ void runRender(const RenderOptions& o) {
   if (o.untraversable) {
     const TerrainLayers layers = analyzeTerrain(map, TerrainAnalysisParams{});
     figure.drawMask(layers.traversable, 0, kUntraversable);
-    figure.addLegendEntry("untraversable", kUntraversable);
+    if ((layers.traversable.array() == 0).any()) {
+      figure.addLegendEntry("untraversable", kUntraversable);
+    }
   }
   for (std::size_t i = 0; i < paths.size(); ++i) {
     viz::LineStyle style;

@@ -32,6 +32,12 @@ MarkerStyle goalMarkerStyle() {
   return {MarkerShape::kCircle, {0.95, 0.05, 0.05, 1.0}, {0.0, 0.0, 0.0, 1.0}, 8.0, 1.3};
 }
 
+void drawPathGroup(Figure& figure, const std::vector<Path>& paths, const LineStyle& style,
+                   const std::string& label) {
+  for (const auto& path : paths) figure.drawPath(path, style);
+  if (!label.empty()) figure.addLegendEntry(label, style);
+}
+
 void drawTasks(Figure& figure, const std::vector<NavTask>& tasks) {
   const MarkerStyle start = startMarkerStyle();
   const MarkerStyle goal = goalMarkerStyle();

@@ -112,5 +112,36 @@ TEST(MapFigureTest, TasksAreGreenStartsAndRedGoalsWithLegend) {
   EXPECT_LT(goal.g, 0.2);
 }
 
+TEST(MapFigureTest, PathGroupsShareOneStyleAndOneLegendEntry) {
+  const ElevationMap map = tiltedPlane();
+  LayerFigureSpec spec;
+  spec.width_px = 600;
+  spec.colormap = "grey";
+  Figure figure = elevationFigure(map, spec, HillshadeParams{315.0, 45.0, 1.0, 0.0});
+  const std::vector<Path> group_a = {{{-2.5, -1.5, 0}, {2.5, -1.5, 0}},
+                                     {{-2.5, -1.0, 0}, {2.5, -1.0, 0}}};
+  const std::vector<Path> group_b = {{{-2.5, 1.0, 0}, {2.5, 1.0, 0}}};
+  const LineStyle blue{{0.0, 0.0, 1.0, 1.0}, 4.0, false};
+  const LineStyle magenta{{1.0, 0.0, 1.0, 1.0}, 4.0, false};
+  drawPathGroup(figure, group_a, blue, "sr");
+  drawPathGroup(figure, group_b, magenta, "st");
+  drawPathGroup(figure, group_b, magenta, "");
+  EXPECT_EQ(figure.legendEntryCount(), 2);
+  const RasterImage image = render(figure, "groups");
+  auto at = [&](double x, double y) {
+    const Eigen::Vector2d p = figure.worldToPixel({x, y});
+    return image.pixel(int(p.x()), int(p.y()));
+  };
+  for (double y : {-1.5, -1.0}) {
+    const Rgba c = at(0.0, y);
+    EXPECT_LT(c.r, 0.05);
+    EXPECT_GT(c.b, 0.95);
+  }
+  const Rgba m = at(0.0, 1.0);
+  EXPECT_GT(m.r, 0.95);
+  EXPECT_LT(m.g, 0.05);
+  EXPECT_GT(m.b, 0.95);
+}
+
 }  // namespace
 }  // namespace terranav::viz

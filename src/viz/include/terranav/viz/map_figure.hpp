@@ -33,6 +33,11 @@ Figure elevationFigure(const ElevationMap& map, const LayerFigureSpec& spec,
 MarkerStyle startMarkerStyle();
 MarkerStyle goalMarkerStyle();
 
+/// Draws a group of paths (e.g. one controller's trajectories over many tasks, the paper's
+/// Fig. 2) in one style with a single legend entry `label` (none when empty).
+void drawPathGroup(Figure& figure, const std::vector<Path>& paths, const LineStyle& style,
+                   const std::string& label);
+
 /// Draws the start and goal markers of tasks (goals over starts, smaller where a goal sits on a
 /// start) and adds two legend entries.
 void drawTasks(Figure& figure, const std::vector<NavTask>& tasks);
