@@ -14,7 +14,8 @@ set(_cases
   error_malformed_map
   error_unknown_option
   error_scenario_unknown_key
-  error_bad_path_csv)
+  error_bad_path_csv
+  authors_map_1)
 foreach(_case ${_cases})
   add_test(NAME apps.cli.${_case}
            COMMAND ${CMAKE_COMMAND}
@@ -23,5 +24,6 @@ foreach(_case ${_cases})
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work/${_case}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_driver.cmake)
   set_tests_properties(apps.cli.${_case} PROPERTIES LABELS integration
-                       ENVIRONMENT "${TERRANAV_TEST_ENV}" TIMEOUT 120)
+                       ENVIRONMENT "${TERRANAV_TEST_ENV}" TIMEOUT 120
+                       SKIP_REGULAR_EXPRESSION "TERRANAV_TEST_SKIPPED")
 endforeach()
