@@ -402,6 +402,18 @@ Table1Summary runTable1(const Table1Options& options, std::ostream& progress) {
     }
   }
 
+  // A finished task is reused only for the same preset, protocol, seed and map size.
+  const auto fingerprint = [&](const PairContext& pc) {
+    std::ostringstream key;
+    key << std::setprecision(17) << toYaml(pc.preset) << options.seed << ' ' << options.follow.dt
+        << ' ' << options.follow.max_steps << ' ' << options.follow.goal_tolerance_m << ' '
+        << options.follow.stuck_window_steps << ' ' << options.follow.stuck_min_progress_m << ' '
+        << options.follow.blocked_steps_to_abort << ' ' << pc.map->map.geometry().size_x << ' '
+        << pc.map->map.geometry().size_y;
+    std::ostringstream hex;
+    hex << std::hex << (hashText(key.str()) & 0xffffffffULL);
+    return hex.str();
+  };
   // Jobs in a fixed order (map, method, task): results are stored by index.
   struct Job {
     const PairContext* pair;
@@ -415,7 +427,7 @@ Table1Summary runTable1(const Table1Options& options, std::ostream& progress) {
     for (const NavTask& t : pc->map->tasks)
       jobs.push_back({pc.get(), &t,
                       runs_dir + "/" + pc->map->spec->id + "_" + pc->method->id + "_" +
-                          std::to_string(t.id) + ".txt"});
+                          std::to_string(t.id) + "_" + fingerprint(*pc) + ".txt"});
   std::vector<std::optional<TaskRecord>> records(jobs.size());
   Table1Summary summary;
   summary.runs = static_cast<int>(jobs.size());

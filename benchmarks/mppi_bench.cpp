@@ -1,0 +1,180 @@
+// MPPI speed: one control step at the authors' size (200 samples x 50 steps x 3 iterations) with
+// each cost function, one iteration at Nav2's reference size (2000 x 56), the floor of a bare
+// rollout plus one map lookup per state, and the reference (literal per-state) evaluation mode.
+// Ratios are measured in this one run and printed after the table, with the build flags.
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <string>
+
+#include <benchmark/benchmark.h>
+
+#include "terranav/core/run_info.hpp"
+#include "terranav/costs/terrain_cost_model.hpp"
+#include "terranav/costs/trajectory_cost.hpp"
+#include "terranav/planners/local/mppi.hpp"
+#include "terranav/terrain/terrain_analysis.hpp"
+
+namespace terranav {
+namespace {
+
+/// The paper's map 1 in closed form (10 x 10 m, truncated cone 3.5 / 1.5 m radii, 2.5 m high).
+ElevationMap coneMap() {
+  GridGeometry g;
+  g.origin = {-5.0, -5.0};
+  g.resolution = 0.05;
+  g.size_x = g.size_y = 200;
+  ElevationMap map(g, Eigen::MatrixXf::Zero(200, 200));
+  for (int ix = 0; ix < 200; ++ix)
+    for (int iy = 0; iy < 200; ++iy) {
+      const double r = g.cellCenter({ix, iy}).norm();
+      map.at(ix, iy) = static_cast<float>(2.5 * std::clamp((3.5 - r) / 2.0, 0.0, 1.0));
+    }
+  return map;
+}
+
+struct World {
+  ElevationMap map = coneMap();
+  TerrainLayers layers = analyzeTerrain(map, TerrainAnalysisParams{});
+};
+
+const World& world() {
+  static const World w;
+  return w;
+}
+
+CostParams costParams(TerrainMethod method, TerrainEvaluation evaluation) {
+  CostParams p;  // the authors' weights
+  p.method = method;
+  p.evaluation = evaluation;
+  return p;
+}
+
+const Pose2 kPose{4.5, 0.0, -3.05};
+const Pose2 kGoal{-4.5, -0.81, -3.05};
+
+void runControlStep(benchmark::State& state, TerrainMethod method, TerrainEvaluation evaluation,
+                    int samples, int steps, int iterations) {
+  const World& w = world();
+  const TerrainCostModel model(w.map, w.layers, costParams(method, evaluation));
+  const TrajectoryCost cost(model);
+  MppiParams params;
+  params.batch_size = samples;
+  params.time_steps = steps;
+  params.iteration_count = iterations;
+  MppiController controller(cost, params);
+  const Path reference{kPose, kGoal};
+  for (auto _ : state) {
+    const MppiCommand c = controller.computeCommand(kPose, Twist{0.3, 0.0}, reference, kGoal);
+    benchmark::DoNotOptimize(c.twist.v);
+  }
+  state.counters["sample_steps"] = static_cast<double>(samples) * steps * iterations;
+}
+
+void BM_ControlStepAuthorsSR(benchmark::State& s) {
+  runControlStep(s, TerrainMethod::kSlopeRoughness, TerrainEvaluation::kPrecomputed, 200, 50, 3);
+}
+void BM_ControlStepAuthorsST(benchmark::State& s) {
+  runControlStep(s, TerrainMethod::kSlopeTraversability, TerrainEvaluation::kPrecomputed, 200, 50,
+                 3);
+}
+void BM_IterationNav2SizeSR(benchmark::State& s) {
+  runControlStep(s, TerrainMethod::kSlopeRoughness, TerrainEvaluation::kPrecomputed, 2000, 56, 1);
+}
+void BM_ControlStepAuthorsSRReference(benchmark::State& s) {
+  runControlStep(s, TerrainMethod::kSlopeRoughness, TerrainEvaluation::kReference, 200, 50, 3);
+}
+void BM_ControlStepAuthorsSTReference(benchmark::State& s) {
+  runControlStep(s, TerrainMethod::kSlopeTraversability, TerrainEvaluation::kReference, 200, 50, 3);
+}
+
+/// The floor: noise, clamped unicycle rollout and one table lookup per state, 3 x 200 x 50.
+void BM_BareRolloutPlusLookup(benchmark::State& state) {
+  const World& w = world();
+  const TerrainCostModel model(w.map, w.layers, CostParams{});
+  const DiffDriveModel dd;
+  RolloutBatch batch;
+  batch.resize(200, 50);
+  RandomEngine rng(1);
+  Eigen::ArrayXf acc(200);
+  for (auto _ : state) {
+    for (int it = 0; it < 3; ++it) {
+      rng.fillNormal(Eigen::Map<Eigen::ArrayXf>(batch.v.data(), batch.v.size()));
+      rng.fillNormal(Eigen::Map<Eigen::ArrayXf>(batch.w.data(), batch.w.size()));
+      batch.v = batch.v * 0.1f + 0.3f;
+      batch.w *= 0.5f;
+      dd.rollout(kPose, Twist{0.3, 0.0}, 0.1, batch);
+      acc.setZero();
+      for (int t = 0; t < 50; ++t)
+        for (int k = 0; k < 200; ++k)
+          acc[k] +=
+              model.table()[static_cast<std::size_t>(model.cellIndex(batch.x(k, t), batch.y(k, t)))]
+                  .slope_rad;
+      benchmark::DoNotOptimize(acc.data());
+    }
+  }
+  state.counters["sample_steps"] = 200.0 * 50 * 3;
+}
+
+BENCHMARK(BM_ControlStepAuthorsSR)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ControlStepAuthorsST)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_IterationNav2SizeSR)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BareRolloutPlusLookup)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ControlStepAuthorsSRReference)->Unit(benchmark::kMicrosecond)->MinTime(1.0);
+BENCHMARK(BM_ControlStepAuthorsSTReference)->Unit(benchmark::kMicrosecond)->MinTime(1.0);
+
+/// Keeps each benchmark's real time per iteration (microseconds) for the ratios.
+class CapturingReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs) {
+      if (r.run_type == Run::RT_Iteration) {
+        times_us[r.benchmark_name()] = r.GetAdjustedRealTime();
+        const auto it = r.counters.find("sample_steps");
+        if (it != r.counters.end()) sample_steps[r.benchmark_name()] = it->second.value;
+      }
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  std::map<std::string, double> times_us, sample_steps;
+};
+
+}  // namespace
+}  // namespace terranav
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  std::printf("build flags: %s\nmachine: %s\n", TERRANAV_BUILD_FLAGS,
+              terranav::describeMachine().c_str());
+  terranav::CapturingReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  const auto& t = reporter.times_us;
+  const auto nsPerSampleStep = [&](const std::string& name) {
+    return t.at(name) * 1e3 / reporter.sample_steps.at(name);
+  };
+  const auto have = [&](const char* name) { return t.count(name) > 0; };
+  std::printf("\nns per sample-step (one rollout state incl. its cost):\n");
+  for (const auto& [name, us] : t)
+    std::printf("  %-36s %8.2f ns  (%.1f us per call)\n", name.c_str(), nsPerSampleStep(name), us);
+  if (have("BM_BareRolloutPlusLookup")) {
+    const double floor = nsPerSampleStep("BM_BareRolloutPlusLookup");
+    for (const char* n :
+         {"BM_ControlStepAuthorsSR", "BM_ControlStepAuthorsST", "BM_IterationNav2SizeSR"})
+      if (have(n))
+        std::printf("ratio %s / bare rollout + lookup: %.2fx (aim <= 3x)\n", n,
+                    nsPerSampleStep(n) / floor);
+  }
+  const std::pair<const char*, const char*> modes[] = {
+      {"BM_ControlStepAuthorsSRReference", "BM_ControlStepAuthorsSR"},
+      {"BM_ControlStepAuthorsSTReference", "BM_ControlStepAuthorsST"}};
+  for (const auto& [ref, pre] : modes)
+    if (have(ref) && have(pre))
+      std::printf("ratio %s / %s: %.0fx (expect >= 50x)\n", ref, pre, t.at(ref) / t.at(pre));
+  if (have("BM_ControlStepAuthorsSR"))
+    std::printf("control step at the authors' size (SR): %.3f ms (target <= 1 ms)\n",
+                t.at("BM_ControlStepAuthorsSR") / 1e3);
+  return 0;
+}
