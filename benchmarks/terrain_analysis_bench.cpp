@@ -58,6 +58,23 @@ void BM_AnalyzeTerrain(benchmark::State& state) {
 }
 BENCHMARK(BM_AnalyzeTerrain)->Arg(200)->Arg(1024)->Unit(benchmark::kMillisecond);
 
+// Floor of the allocating analyzeTerrain: fresh layers of the same sizes, allocated and written
+// once (page faults on first touch), with no analysis at all.
+void BM_FreshLayersOnly(benchmark::State& state) {
+  const int size = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    TerrainLayers layers;
+    for (Eigen::MatrixXf* m :
+         {&layers.slope_rad, &layers.roughness_m, &layers.sock_score, &layers.traversability,
+          &layers.distance_to_untraversable_m, &layers.step_height_m})
+      m->setZero(size, size);
+    layers.traversable.setZero(size, size);
+    benchmark::DoNotOptimize(layers.slope_rad.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_FreshLayersOnly)->Arg(200)->Arg(1024)->Unit(benchmark::kMillisecond);
+
 // The per-map-update case: layers reused from the previous update (no fresh allocation).
 void BM_AnalyzeTerrainInPlace(benchmark::State& state) {
   const ElevationMap map = benchmarkMap(static_cast<int>(state.range(0)));

@@ -639,8 +639,12 @@ void distanceToBlocked(const MaskLayer& free_mask, double resolution, Eigen::Mat
   }
 
   // Pass 2, along x per row: lower envelope of the parabolas (ix - q)^2 + g(q)^2
-  // (Felzenszwalb and Huttenlocher 2012), linear in the row length; then metres.
-  std::vector<double> f(nx), h(nx), bound(nx + 1);
+  // (Felzenszwalb and Huttenlocher 2012), linear in the row length; then metres. Parabolas q and
+  // v meet at s = (h(q) - h(v)) / (2 (q - v)), h(i) = g(i)^2 + i^2. Every quantity is an integer
+  // (exact in double up to 2^53), so each boundary is kept as the fraction num / den (den > 0)
+  // and compared by cross-multiplying: exact, and no division on the loop's dependency chain.
+  // -inf is (-1, 0) and +inf is (1, 0).
+  std::vector<double> h(nx), num(nx + 1), den(nx + 1);
   std::vector<int> vertex(nx);
   const float inf = std::numeric_limits<float>::infinity();
   for (int iy = 0; iy < ny; ++iy) {
@@ -648,25 +652,20 @@ void distanceToBlocked(const MaskLayer& free_mask, double resolution, Eigen::Mat
     int k = -1;
     for (int q = 0; q < nx; ++q) {
       if (row[q] >= far) continue;  // no parabola: nothing blocked in this column
-      f[q] = static_cast<double>(row[q]) * row[q];
-      if (k < 0) {
-        k = 0;
-        vertex[0] = q;
-        h[0] = f[q] + static_cast<double>(q) * q;
-        bound[0] = -kInf;
-        bound[1] = kInf;
-        continue;
+      const double hq = static_cast<double>(row[q]) * row[q] + static_cast<double>(q) * q;
+      if (k >= 0) {
+        // Pop while s <= bound[k]; bound[0] = -inf stops it, so k stays >= 0.
+        while ((hq - h[k]) * den[k] <= num[k] * (2.0 * (q - vertex[k]))) --k;
       }
-      // Intersection of parabolas q and v: s = (h(q) - h(v)) / (2 (q - v)), h(i) = f(i) + i^2.
-      // Popping tests s <= bound[k] as h(q) - h(v) <= bound[k] 2 (q - v) (no division).
-      const double hq = f[q] + static_cast<double>(q) * q;
-      while (hq - h[k] <= bound[k] * (2.0 * (q - vertex[k]))) --k;  // bound[0] = -inf: k >= 0
-      const double s = (hq - h[k]) / (2.0 * (q - vertex[k]));
+      const double s_num = k >= 0 ? hq - h[k] : -1.0;
+      const double s_den = k >= 0 ? 2.0 * (q - vertex[k]) : 0.0;
       ++k;
       vertex[k] = q;
       h[k] = hq;
-      bound[k] = s;
-      bound[k + 1] = kInf;
+      num[k] = s_num;
+      den[k] = s_den;
+      num[k + 1] = 1.0;
+      den[k + 1] = 0.0;
     }
     if (k < 0) {
       std::fill(row, row + nx, inf);
@@ -675,9 +674,9 @@ void distanceToBlocked(const MaskLayer& free_mask, double resolution, Eigen::Mat
     int j = 0;
     double qd = 0.0;
     for (int q = 0; q < nx; ++q, qd += 1.0) {
-      while (bound[j + 1] < qd) ++j;
-      const double dq = qd - vertex[j];
-      row[q] = static_cast<float>(dq * dq + (h[j] - static_cast<double>(vertex[j]) * vertex[j]));
+      while (num[j + 1] < qd * den[j + 1]) ++j;  // bound[j + 1] < q
+      const double v = vertex[j];
+      row[q] = static_cast<float>(h[j] + qd * (qd - 2.0 * v));  // (q - v)^2 + g(v)^2
     }
     Eigen::Map<Eigen::ArrayXf> squared(row, nx);
     squared = squared.sqrt() * static_cast<float>(resolution);
