@@ -1,9 +1,18 @@
-# Integration tests of the terranav program: each test runs the built binary through a small
-# CMake script (cli_driver.cmake) that writes its inputs into its own work folder and checks
-# exit codes, stderr and the files written.
+# Tests of the terranav program.
+# Unit: the shared CLI helpers (src/apps/cli_common.cpp) compiled into a GoogleTest program.
+# Integration: each test runs the built binary through a small CMake script (cli_driver.cmake)
+# that writes its inputs into its own work folder and checks exit codes, stderr and the files.
 if(NOT TARGET terranav)
   return()
 endif()
+
+get_property(_layers GLOBAL PROPERTY TERRANAV_LAYER_TARGETS)
+add_executable(terranav_apps_tests cli_common_test.cpp ${PROJECT_SOURCE_DIR}/src/apps/cli_common.cpp)
+target_include_directories(terranav_apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/apps)
+target_link_libraries(terranav_apps_tests PRIVATE ${_layers} GTest::gtest GTest::gtest_main)
+terranav_set_build_flags(terranav_apps_tests)
+gtest_discover_tests(terranav_apps_tests PROPERTIES LABELS unit ENVIRONMENT "${TERRANAV_TEST_ENV}"
+                     DISCOVERY_TIMEOUT 60)
 
 set(_cases
   help
