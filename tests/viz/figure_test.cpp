@@ -271,6 +271,17 @@ TEST(HillshadeTest, FlatIsOneAndSlopesFacingTheLightAreBrighter) {
   // - 1).
   const double shade = (0.25 + std::sqrt(0.5)) / std::sqrt(1.25);
   EXPECT_NEAR(r_east(5, 5), 1.0 + params.strength * (shade / std::sqrt(0.5) - 1.0), 1e-5);
+  // The light comes from the north-west: a slope facing north (rising to the south) is lit, one
+  // facing south is shaded.
+  Eigen::MatrixXf faces_north(n, n), faces_south(n, n);
+  for (int iy = 0; iy < n; ++iy) {
+    for (int ix = 0; ix < n; ++ix) {
+      faces_north(ix, iy) = static_cast<float>(-0.5 * iy * res);
+      faces_south(ix, iy) = static_cast<float>(0.5 * iy * res);
+    }
+  }
+  EXPECT_GT(reliefShading(faces_north, res, params)(5, 5), 1.0);
+  EXPECT_LT(reliefShading(faces_south, res, params)(5, 5), 1.0);
   // Unknown cells stay unknown, and their neighbours still get a finite shade.
   flat(3, 3) = std::numeric_limits<float>::quiet_NaN();
   const Eigen::MatrixXf r_hole = reliefShading(flat, res, params);
