@@ -301,38 +301,39 @@ void accumulateUnknownRow(const int* __restrict pu, int w, int begin, int end, i
   for (int ix = begin; ix < end; ++ix) au[ix] += pu[ix + w + 1] - pu[ix - w];
 }
 
-// Geometry of the disks of one row far from the map's y borders: disk cell count n, sum u,
-// sum u^2 and sum v^2 per ix (u, v in cells); sum v = sum u v = 0 by the rows' symmetry.
+// Geometry of the disks of one output row whose disk rows dy_lo..dy_hi lie in the map (clipped
+// at the y borders, and in x at the ends of the row): per ix the cell count n and the sums of
+// u, v, u^2, u v, v^2 (u, v in cells relative to the disk's centre), as if every cell were known.
 struct RowDiskGeometry {
-  std::vector<double> n, su, suu, svv;
+  int dy_lo = 1, dy_hi = 0;  // empty until computed
+  std::vector<double> n, su, sv, suu, suv, svv;
+
+  void compute(int nx, const std::vector<int>& half, int lo, int hi) {
+    dy_lo = lo;
+    dy_hi = hi;
+    for (std::vector<double>* v : {&n, &su, &sv, &suu, &suv, &svv}) v->assign(nx, 0.0);
+    for (int ix = 0; ix < nx; ++ix)
+      for (int dy = lo; dy <= hi; ++dy) {
+        const int w = half[std::abs(dy)];
+        double rn, rx, rxx;
+        RowPrefixRing::segmentMoments(std::max(ix - w, 0), std::min(ix + w, nx - 1) + 1, rn, rx,
+                                      rxx);
+        const double ru = rx - ix * rn;
+        n[ix] += rn;
+        su[ix] += ru;
+        sv[ix] += dy * rn;
+        suu[ix] += rxx - 2.0 * ix * rx + static_cast<double>(ix) * ix * rn;
+        suv[ix] += dy * ru;
+        svv[ix] += static_cast<double>(dy) * dy * rn;
+      }
+  }
 };
 
-RowDiskGeometry rowDiskGeometry(int nx, const std::vector<int>& half) {
-  const int r = static_cast<int>(half.size()) - 1;
-  RowDiskGeometry g;
-  g.n.assign(nx, 0.0);
-  g.su.assign(nx, 0.0);
-  g.suu.assign(nx, 0.0);
-  g.svv.assign(nx, 0.0);
-  for (int ix = 0; ix < nx; ++ix)
-    for (int dy = -r; dy <= r; ++dy) {
-      const int w = half[std::abs(dy)];
-      double n, sx, sxx;
-      RowPrefixRing::segmentMoments(std::max(ix - w, 0), std::min(ix + w, nx - 1) + 1, n, sx, sxx);
-      g.n[ix] += n;
-      g.su[ix] += sx - ix * n;
-      g.suu[ix] += sxx - 2.0 * ix * sx + static_cast<double>(ix) * ix * n;
-      g.svv[ix] += static_cast<double>(dy) * dy * n;
-    }
-  return g;
-}
-
-// Slope and roughness of kDiskBlock consecutive cells [ix0, ix0 + block) of an output row far
-// from the y borders whose disks are fully known (clipped in x at most). rows_* point at the
-// padded prefix sums of the disk's 2r + 1 rows (dy = -r..r), half[|dy|] is the row's half-width.
-// Each disk row adds P[ix + w + 1] - P[ix - w]: O(r) differences per cell, no loop over the
-// disk's cells; the block's sums stay in registers (fixed-size Eigen arrays vectorise, sqrt
-// included).
+// Slope and roughness of kDiskBlock consecutive cells [ix0, ix0 + block) of one output row whose
+// disks are fully known. rows_*[k] point at the padded prefix sums of disk row dy = geo.dy_lo + k,
+// half[|dy|] is that row's half-width. Each disk row adds P[ix + w + 1] - P[ix - w]: O(r)
+// differences per cell, no loop over the disk's cells; the block's sums stay in registers
+// (fixed-size Eigen arrays vectorise, sqrt included).
 constexpr int kDiskBlock = 8;
 void fitDiskBlock(const double* const* rows_z, const double* const* rows_xz,
                   const double* const* rows_zz, const std::vector<int>& half,
@@ -340,37 +341,41 @@ void fitDiskBlock(const double* const* rows_z, const double* const* rows_xz,
                   float* rough) {
   using Block = Eigen::Array<double, kDiskBlock, 1>;
   using BlockMap = Eigen::Map<const Block>;
-  const int r = static_cast<int>(half.size()) - 1;
   Block sz = Block::Zero(), sxz = Block::Zero(), szz = Block::Zero(), svz = Block::Zero();
-  for (int k = 0; k <= 2 * r; ++k) {
-    const int w = half[std::abs(k - r)];
-    const double dy = k - r;
+  for (int dy = geo.dy_lo; dy <= geo.dy_hi; ++dy) {
+    const int k = dy - geo.dy_lo;
+    const int w = half[std::abs(dy)];
     const double* pz = rows_z[k] + ix0;
     const double* pxz = rows_xz[k] + ix0;
     const double* pzz = rows_zz[k] + ix0;
     const Block dz = BlockMap(pz + w + 1) - BlockMap(pz - w);
     sz += dz;
-    svz += dy * dz;
+    svz += static_cast<double>(dy) * dz;
     sxz += BlockMap(pxz + w + 1) - BlockMap(pxz - w);
     szz += BlockMap(pzz + w + 1) - BlockMap(pzz - w);
   }
-  // With sum v = sum u v = 0 the normal equations split: b = sum v z / sum v^2, and (a, c) from
-  // [suu su; su n] (a, c) = (suz, sz). Full disks have su = 0: a = suz / suu, c = mean z.
-  const BlockMap n(geo.n.data() + ix0), su(geo.su.data() + ix0), suu(geo.suu.data() + ix0),
-      svv(geo.svv.data() + ix0);
+  // Centred normal equations of z = a u + b v + c (as in fitFromMoments); for a full disk
+  // su = sv = suv = 0 and this reduces to a = suz / suu, b = svz / svv.
+  const BlockMap n(geo.n.data() + ix0), su(geo.su.data() + ix0), sv(geo.sv.data() + ix0),
+      suu(geo.suu.data() + ix0), suv(geo.suv.data() + ix0), svv(geo.svv.data() + ix0);
   const Block ix = Block::LinSpaced(ix0, ix0 + kDiskBlock - 1);
-  const Block suz = sxz - ix * sz;
-  const Block inv_det = 1.0 / (suu * n - su * su);
-  const Block a = (n * suz - su * sz) * inv_det;
-  const Block c = (suu * sz - su * suz) * inv_det;
-  const Block b = svz / svv;
-  // Residual sum of squares of the least-squares plane: sum z^2 - (a, b, c) . (suz, svz, sz).
-  const Block sse = (szz - a * suz - b * svz - c * sz).max(0.0);
+  const Block inv_n = n.inverse();
+  const Block mean_z = sz * inv_n;
+  const Block cuu = suu - su * su * inv_n;
+  const Block cvv = svv - sv * sv * inv_n;
+  const Block cuv = suv - su * sv * inv_n;
+  const Block cuz = (sxz - ix * sz) - su * mean_z;
+  const Block cvz = svz - sv * mean_z;
+  const Block czz = szz - sz * mean_z;
+  const Block inv_det = (cuu * cvv - cuv * cuv).inverse();
+  const Block a = (cvv * cuz - cuv * cvz) * inv_det;
+  const Block b = (cuu * cvz - cuv * cuz) * inv_det;
+  const Block sse = (czz - a * cuz - b * cvz).max(0.0);
   const Block g2 = (a * a + b * b) * inv_res2;
   Eigen::Map<Eigen::Array<float, kDiskBlock, 1>>(slope + ix0) =
       atanNonNegative<Block>(g2.sqrt()).cast<float>();
   Eigen::Map<Eigen::Array<float, kDiskBlock, 1>>(rough + ix0) =
-      (sse / (n * (1.0 + g2))).sqrt().cast<float>();
+      (sse * inv_n / (1.0 + g2)).sqrt().cast<float>();
 }
 
 }  // namespace
@@ -415,10 +420,11 @@ void computePlaneFitLayers(const ElevationMap& map, const TerrainAnalysisParams&
                        has_unknown, has_unknown && allow_unknown);
   const double inv_res2 = 1.0 / (res * res);
 
-  // Rows whose disks are not clipped in y, on a map at least a block wide, go through the
-  // vectorised block fit (r >= 1 and nx >= 2 keep every such disk non-collinear).
-  const bool block_rows_possible = r >= 1 && nx >= kDiskBlock;
-  const RowDiskGeometry geo = block_rows_possible ? rowDiskGeometry(nx, half) : RowDiskGeometry{};
+  // Every row goes through the vectorised block fit when the map is at least a block wide and
+  // two rows high and r >= 1: then every disk holds a horizontal and a vertical neighbour, so it
+  // is never collinear. Otherwise (and for disks with unknown cells) the per-cell fit.
+  const bool blocks = r >= 1 && nx >= kDiskBlock && ny >= 2;
+  RowDiskGeometry geo;
   std::vector<const double*> rows_z(2 * r + 1), rows_xz(2 * r + 1), rows_zz(2 * r + 1);
   std::vector<int> acc_unknown(has_unknown ? nx : 0);
 
@@ -436,14 +442,18 @@ void computePlaneFitLayers(const ElevationMap& map, const TerrainAnalysisParams&
   int built = 0;  // rows [max(0, built - 2r - 1), built) are in the ring
   for (int iy = 0; iy < ny; ++iy) {
     for (; built <= std::min(iy + r, ny - 1); ++built) prefix.build(built);
-    if (!(block_rows_possible && iy >= r && iy + r < ny)) {
+    if (!blocks) {
       for (int ix = 0; ix < nx; ++ix) fitGeneric(ix, iy);
       continue;
     }
-    for (int k = 0; k <= 2 * r; ++k) {
-      rows_z[k] = prefix.z(iy + k - r);
-      rows_xz[k] = prefix.xz(iy + k - r);
-      rows_zz[k] = prefix.zz(iy + k - r);
+    const int dy_lo = std::max(-r, -iy);
+    const int dy_hi = std::min(r, ny - 1 - iy);
+    // Interior rows share one geometry; each of the 2r border rows has its own.
+    if (dy_lo != geo.dy_lo || dy_hi != geo.dy_hi) geo.compute(nx, half, dy_lo, dy_hi);
+    for (int dy = dy_lo; dy <= dy_hi; ++dy) {
+      rows_z[dy - dy_lo] = prefix.z(iy + dy);
+      rows_xz[dy - dy_lo] = prefix.xz(iy + dy);
+      rows_zz[dy - dy_lo] = prefix.zz(iy + dy);
     }
     float* slope_col = slope_rad.data() + static_cast<std::size_t>(iy) * nx;
     float* rough_col = roughness_m.data() + static_cast<std::size_t>(iy) * nx;
@@ -457,7 +467,7 @@ void computePlaneFitLayers(const ElevationMap& map, const TerrainAnalysisParams&
     if (has_unknown) {
       // Disks holding unknown cells: NaN, or a fit over their known cells only.
       std::fill(acc_unknown.begin(), acc_unknown.end(), 0);
-      for (int dy = -r; dy <= r; ++dy)
+      for (int dy = dy_lo; dy <= dy_hi; ++dy)
         accumulateUnknownRow(prefix.unknown(iy + dy), half[std::abs(dy)], 0, nx,
                              acc_unknown.data());
       for (int ix = 0; ix < nx; ++ix)
