@@ -1,0 +1,146 @@
+#include "terranav/planners/global/global_planner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Exception.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "terranav/planners/global/ompl_adapter.hpp"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace terranav {
+namespace {
+
+// The valid heading closest to `preferred` among 32 evenly spaced ones (preferred first).
+std::optional<double> validHeading(const PoseValidity& validity, const Eigen::Vector2d& p,
+                                   double preferred) {
+  for (int k = 0; k <= 16; ++k)
+    for (int sign : {1, -1}) {
+      const double yaw = wrapAngle(preferred + sign * k * M_PI / 16);
+      if (validity.isValid({p.x(), p.y(), yaw})) return yaw;
+      if (k == 0 || k == 16) break;
+    }
+  return std::nullopt;
+}
+
+}  // namespace
+
+void setOmplSeed(std::uint32_t seed) { ompl::RNG::setSeed(seed); }
+
+PlanResult planPath(const TerrainPlanningContext& context, const PlanRequest& request) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanResult result;
+  result.planner = request.planner;
+  const ObjectiveKind objective = parseObjective(request.objective, "plan request");
+  const PoseValidity& validity = context.validity();
+  const Eigen::Vector2d d = request.goal.position() - request.start.position();
+  const double heading = d.squaredNorm() > 0 ? std::atan2(d.y(), d.x()) : 0.0;
+
+  auto si = makeSpaceInformation(context);
+  ob::PlannerPtr planner = makePlanner(request.planner, si, context, objective);
+  if (request.planner_params) applyPlannerParams(*planner, *request.planner_params);
+
+  result.start = request.start;
+  result.goal = request.goal;
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  if (request.start_yaw_given) {
+    if (!validity.isValid(request.start)) result.status = PlanStatus::kInvalidStart;
+  } else if (const auto yaw = validHeading(validity, request.start.position(), heading)) {
+    result.start.yaw = *yaw;
+  } else {
+    result.status = PlanStatus::kInvalidStart;
+  }
+  if (result.status == PlanStatus::kInvalidStart) {
+    result.time_s = elapsed();
+    return result;
+  }
+  if (request.goal_yaw_given) {
+    if (!validity.isValid(request.goal)) result.status = PlanStatus::kInvalidGoal;
+  } else if (const auto yaw = validHeading(validity, request.goal.position(), heading)) {
+    result.goal.yaw = *yaw;
+  } else {
+    result.status = PlanStatus::kInvalidGoal;
+  }
+  if (result.status == PlanStatus::kInvalidGoal) {
+    result.time_s = elapsed();
+    return result;
+  }
+
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<> start(si->getStateSpace()), goal(si->getStateSpace());
+  fromPose(result.start, start.get());
+  fromPose(result.goal, goal.get());
+  pdef->addStartState(start);
+  auto goal_state = std::make_shared<ob::GoalState>(si);
+  goal_state->setState(goal);
+  goal_state->setThreshold(0.5 * context.map().resolution());
+  pdef->setGoal(goal_state);
+  pdef->setOptimizationObjective(makeObjective(si, context, objective));
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+
+  ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(request.time_limit_s);
+  if (request.should_stop)
+    ptc = ob::plannerOrTerminationCondition(ptc,
+                                            ob::PlannerTerminationCondition(request.should_stop));
+  ob::PlannerStatus status = ob::PlannerStatus::ABORT;
+  try {
+    status = planner->solve(ptc);
+  } catch (const ompl::Exception&) {
+    // Some OMPL planners throw when their search fails; that outcome is "no path".
+    status = ob::PlannerStatus::ABORT;
+  }
+  result.time_s = elapsed();
+  switch (ob::PlannerStatus::StatusType(status)) {
+    case ob::PlannerStatus::EXACT_SOLUTION:
+      result.status = PlanStatus::kSolved;
+      break;
+    case ob::PlannerStatus::APPROXIMATE_SOLUTION:
+      result.status = PlanStatus::kApproximate;
+      break;
+    case ob::PlannerStatus::INVALID_START:
+      result.status = PlanStatus::kInvalidStart;
+      break;
+    case ob::PlannerStatus::INVALID_GOAL:
+      result.status = PlanStatus::kInvalidGoal;
+      break;
+    case ob::PlannerStatus::TIMEOUT:
+      result.status = PlanStatus::kTimeout;
+      break;
+    default:
+      result.status = PlanStatus::kNoPath;
+      break;
+  }
+  if (result.status == PlanStatus::kApproximate && !request.accept_approximate)
+    result.status = PlanStatus::kTimeout;
+  if (result.status == PlanStatus::kSolved || result.status == PlanStatus::kApproximate) {
+    const auto& path = static_cast<const og::PathGeometric&>(*pdef->getSolutionPath());
+    for (std::size_t i = 0; i < path.getStateCount(); ++i)
+      result.path.push_back(toPose(path.getState(i)));
+    result.metrics = context.evaluate(result.path);
+  }
+  return result;
+}
+
+std::string summary(const PlanResult& r) {
+  std::ostringstream out;
+  out << "planner=" << r.planner << " status=" << toString(r.status);
+  if (!r.path.empty())
+    out << " length_m=" << r.metrics.length_m << " cost=" << r.metrics.cost
+        << " min_clearance_m=" << r.metrics.min_clearance_m
+        << " max_slope_rad=" << r.metrics.max_slope_rad
+        << " valid=" << (r.metrics.valid ? "yes" : "no");
+  out << " time_s=" << r.time_s;
+  return out.str();
+}
+
+}  // namespace terranav

@@ -1,0 +1,171 @@
+// The contract every registered planner (grid and OMPL) passes: solves an open map; reports no
+// path or timeout on a blocked map within its limit plus slack; never returns a path through an
+// untraversable or unknown cell (dense independent re-check); invalid start or goal are
+// statuses; repeatable with a fixed seed (two forked runs from the same process state with an
+// iteration budget instead of a clock).
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <ompl/util/Console.h>
+
+#include "terranav/planners/global/global_planner.hpp"
+#include "terranav/planners/global/ompl_adapter.hpp"
+
+namespace terranav {
+namespace {
+
+// 4 m x 4 m flat map at 5 cm; `wall` adds a 0.5 m high wall across the whole map at x = 2 m.
+std::unique_ptr<TerrainPlanningContext> makeContext(bool wall, bool unknown_patch) {
+  GridGeometry g;
+  g.resolution = 0.05;
+  g.size_x = 80;
+  g.size_y = 80;
+  ElevationMap map(g, Eigen::MatrixXf::Zero(80, 80));
+  if (wall)
+    for (int iy = 0; iy < 80; ++iy)
+      for (int ix = 38; ix < 42; ++ix) map.at(ix, iy) = 0.5f;
+  if (unknown_patch)  // unknown block in the middle of the direct line
+    for (int iy = 30; iy < 50; ++iy)
+      for (int ix = 30; ix < 50; ++ix) map.at(ix, iy) = NAN;
+  return std::make_unique<TerrainPlanningContext>(std::move(map), PlanningSetup{});
+}
+
+// Independent dense re-check: every point every 1/10 cell lies in a known cell whose
+// heading-independent validity holds.
+bool denseRecheck(const TerrainPlanningContext& ctx, const Path& path) {
+  const GridGeometry& g = ctx.map().geometry();
+  for (size_t i = 1; i < path.size(); ++i) {
+    const Eigen::Vector2d a = path[i - 1].position(), b = path[i].position();
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / (0.1 * g.resolution))));
+    for (int k = 0; k <= n; ++k) {
+      const auto c = g.cellAt(a + (b - a) * (static_cast<double>(k) / n));
+      if (!c || !ctx.map().isKnown(c->ix, c->iy) || !ctx.validity().baseMask()(c->ix, c->iy) ||
+          !ctx.layers().traversable(c->ix, c->iy))
+        return false;
+    }
+  }
+  return true;
+}
+
+class PlannerContract : public ::testing::TestWithParam<std::string> {
+ protected:
+  static void SetUpTestSuite() {
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    open_ = makeContext(false, false).release();
+    blocked_ = makeContext(true, false).release();
+    patch_ = makeContext(false, true).release();
+  }
+  static void TearDownTestSuite() {
+    delete open_;
+    delete blocked_;
+    delete patch_;
+  }
+  PlanRequest request(double x0, double y0, double x1, double y1, double limit) const {
+    PlanRequest r;
+    r.planner = GetParam();
+    r.start = {x0, y0, 0.0};
+    r.goal = {x1, y1, 0.0};
+    r.time_limit_s = limit;
+    return r;
+  }
+  static TerrainPlanningContext* open_;
+  static TerrainPlanningContext* blocked_;
+  static TerrainPlanningContext* patch_;
+};
+TerrainPlanningContext* PlannerContract::open_ = nullptr;
+TerrainPlanningContext* PlannerContract::blocked_ = nullptr;
+TerrainPlanningContext* PlannerContract::patch_ = nullptr;
+
+TEST_P(PlannerContract, SolvesAnOpenMap) {
+  const PlanResult r = planPath(*open_, request(0.6, 0.6, 3.4, 3.3, 1.0));
+  ASSERT_EQ(r.status, PlanStatus::kSolved) << summary(r);
+  ASSERT_GE(r.path.size(), 2u);
+  for (const Pose2& p : r.path) ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y)) << summary(r);
+  EXPECT_NEAR(r.path.front().x, 0.6, 1e-9);
+  EXPECT_NEAR(r.path.back().x, 3.4, 1e-9);
+  EXPECT_TRUE(r.metrics.valid) << summary(r);
+  EXPECT_TRUE(denseRecheck(*open_, r.path));
+  const double straight = std::hypot(2.8, 2.7);
+  EXPECT_GE(r.metrics.length_m, straight - 1e-6);
+  EXPECT_GE(r.metrics.cost, straight - 1e-6) << "cost >= c_min * length";
+}
+
+TEST_P(PlannerContract, NoPathOrTimeoutOnABlockedMap) {
+  const double limit = 0.5;
+  const PlanResult r = planPath(*blocked_, request(0.6, 2.0, 3.4, 2.0, limit));
+  EXPECT_TRUE(r.status == PlanStatus::kNoPath || r.status == PlanStatus::kTimeout) << summary(r);
+  EXPECT_TRUE(r.path.empty());
+  EXPECT_LT(r.time_s, limit + 2.0) << "limit plus slack";
+}
+
+TEST_P(PlannerContract, NeverThroughUnknownOrUntraversableCells) {
+  const PlanResult r = planPath(*patch_, request(0.6, 0.6, 3.4, 3.4, 1.0));
+  ASSERT_EQ(r.status, PlanStatus::kSolved) << summary(r);
+  EXPECT_TRUE(denseRecheck(*patch_, r.path));
+  EXPECT_TRUE(r.metrics.valid);
+}
+
+TEST_P(PlannerContract, InvalidStartAndGoalAreStatuses) {
+  EXPECT_EQ(planPath(*open_, request(-1.0, 1.0, 3.0, 3.0, 0.2)).status, PlanStatus::kInvalidStart);
+  EXPECT_EQ(planPath(*blocked_, request(2.0, 2.0, 3.4, 2.0, 0.2)).status,
+            PlanStatus::kInvalidStart);
+  EXPECT_EQ(planPath(*open_, request(1.0, 1.0, 4.5, 3.0, 0.2)).status, PlanStatus::kInvalidGoal);
+  EXPECT_EQ(planPath(*blocked_, request(0.6, 2.0, 2.0, 2.0, 0.2)).status, PlanStatus::kInvalidGoal);
+  EXPECT_EQ(planPath(*patch_, request(0.6, 0.6, 2.0, 2.0, 0.2)).status, PlanStatus::kInvalidGoal)
+      << "goal on an unknown cell";
+}
+
+// Runs one query in a forked child with an iteration budget and returns "status length cost".
+std::string forkedRun(const TerrainPlanningContext& ctx, PlanRequest req) {
+  int fds[2];
+  if (pipe(fds) != 0) return "pipe failed";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fds[0]);
+    auto calls = std::make_shared<std::atomic<long>>(0);
+    req.should_stop = [calls] { return ++*calls > 5000; };
+    const PlanResult r = planPath(ctx, req);
+    char buf[128];
+    const int n = std::snprintf(buf, sizeof buf, "%s %.9f %.9f %zu", toString(r.status),
+                                r.metrics.length_m, r.metrics.cost, r.path.size());
+    if (write(fds[1], buf, static_cast<size_t>(n)) != n) _exit(2);
+    _exit(0);
+  }
+  close(fds[1]);
+  std::string out;
+  char buf[128];
+  ssize_t n;
+  while ((n = read(fds[0], buf, sizeof buf)) > 0) out.append(buf, static_cast<size_t>(n));
+  close(fds[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return out;
+}
+
+TEST_P(PlannerContract, RepeatableWithAFixedSeed) {
+  PlanRequest req = request(0.6, 0.6, 3.4, 3.3, 20.0);
+  const std::string a = forkedRun(*patch_, req), b = forkedRun(*patch_, req);
+  ASSERT_FALSE(a.empty());
+  auto si = makeSpaceInformation(*patch_);
+  if (makePlanner(GetParam(), si, *patch_)->getSpecs().multithreaded) {
+    // The roadmap grows in a second thread: only the outcome is reproducible.
+    EXPECT_EQ(a.substr(0, a.find(' ')), b.substr(0, b.find(' ')));
+  } else {
+    EXPECT_EQ(a, b);
+  }
+  EXPECT_EQ(a.rfind("solved", 0), 0u) << a;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllRegistered, PlannerContract, ::testing::ValuesIn(plannerNames()),
+                         [](const auto& info) { return info.param; });
+
+}  // namespace
+}  // namespace terranav
