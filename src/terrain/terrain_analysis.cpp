@@ -378,6 +378,67 @@ void fitDiskBlock(const double* const* rows_z, const double* const* rows_xz,
       (sse * inv_n / (1.0 + g2)).sqrt().cast<float>();
 }
 
+// Above this many floats of row ring, step height uses per-row van Herk / Gil-Werman windows.
+constexpr double kStepRingMaxFloats = 1 << 20;
+
+// Step height with one van Herk / Gil-Werman sliding max and min per disk row: the row is padded
+// with w cells of -inf (max) / +inf (min) either side and cut into blocks of k = 2w + 1; with
+// prefix (within block) extremes g and suffix extremes h, the window [i, i + k) has extreme
+// op(h[i], g[i + k - 1]). Unknown cells enter as -inf / +inf.
+void stepHeightVanHerk(const ElevationMap& map, const std::vector<int>& half,
+                       Eigen::MatrixXf& step_height_m) {
+  const int nx = map.sizeX();
+  const int ny = map.sizeY();
+  const int r = static_cast<int>(half.size()) - 1;
+  const float lowest = -std::numeric_limits<float>::infinity();
+  const float highest = std::numeric_limits<float>::infinity();
+  const std::size_t cap = static_cast<std::size_t>(nx) + 2 * static_cast<std::size_t>(half[0]) +
+                          2 * static_cast<std::size_t>(half[0]) + 2;
+  std::vector<float> pad_max(cap), pad_min(cap), g_max(cap), g_min(cap), h_max(cap), h_min(cap);
+  std::vector<float> out_max(nx), out_min(nx);
+  for (int iy = 0; iy < ny; ++iy) {
+    std::fill(out_max.begin(), out_max.end(), lowest);
+    std::fill(out_min.begin(), out_min.end(), highest);
+    for (int dy = std::max(-r, -iy); dy <= std::min(r, ny - 1 - iy); ++dy) {
+      const int w = half[std::abs(dy)];
+      const int k = 2 * w + 1;
+      // Padded length rounded up to whole blocks.
+      const int length = ((nx + 2 * w + k - 1) / k) * k;
+      const float* z = map.elevation().data() + static_cast<std::size_t>(iy + dy) * nx;
+      for (int i = 0; i < length; ++i) {
+        const int ix = i - w;
+        const bool inside = ix >= 0 && ix < nx && !std::isnan(z[std::clamp(ix, 0, nx - 1)]);
+        pad_max[i] = inside ? z[ix] : lowest;
+        pad_min[i] = inside ? z[ix] : highest;
+      }
+      for (int b = 0; b < length; b += k) {
+        g_max[b] = pad_max[b];
+        g_min[b] = pad_min[b];
+        for (int i = b + 1; i < b + k; ++i) {
+          g_max[i] = std::max(g_max[i - 1], pad_max[i]);
+          g_min[i] = std::min(g_min[i - 1], pad_min[i]);
+        }
+        h_max[b + k - 1] = pad_max[b + k - 1];
+        h_min[b + k - 1] = pad_min[b + k - 1];
+        for (int i = b + k - 2; i >= b; --i) {
+          h_max[i] = std::max(h_max[i + 1], pad_max[i]);
+          h_min[i] = std::min(h_min[i + 1], pad_min[i]);
+        }
+      }
+      // Output cell ix's window is padded [ix, ix + k).
+      for (int ix = 0; ix < nx; ++ix) {
+        out_max[ix] = std::max(out_max[ix], std::max(h_max[ix], g_max[ix + k - 1]));
+        out_min[ix] = std::min(out_min[ix], std::min(h_min[ix], g_min[ix + k - 1]));
+      }
+    }
+    float* col = step_height_m.data() + static_cast<std::size_t>(iy) * nx;
+    for (int ix = 0; ix < nx; ++ix) {
+      const float diff = out_max[ix] - out_min[ix];
+      col[ix] = diff + diff * 0.0f;  // -inf (no known cell) becomes NaN
+    }
+  }
+}
+
 }  // namespace
 
 void TerrainAnalysisParams::validate(const char* source) const {
@@ -554,6 +615,14 @@ void computeStepHeightLayer(const ElevationMap& map, const TerrainAnalysisParams
   const int widths = half[0] + 1;  // half-widths 0..half[0] (half[0] = r)
   const float lowest = -std::numeric_limits<float>::infinity();
   const float highest = std::numeric_limits<float>::infinity();
+
+  // Large disks: the ring below would hold (2r + 1)(r + 1) rows; use van Herk / Gil-Werman
+  // sliding windows per disk row instead (O(1) per cell and disk row, O(nx + r) memory).
+  const double ring_floats = 2.0 * (2 * r + 1) * static_cast<double>(half[0] + 1) * nx;
+  if (ring_floats > kStepRingMaxFloats) {
+    stepHeightVanHerk(map, half, step_height_m);
+    return;
+  }
 
   // Ring of the 2r + 1 input rows an output row needs; for each, the sliding max and min over
   // [ix - w, ix + w] (clipped) for every half-width w, built as

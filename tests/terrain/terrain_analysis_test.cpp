@@ -41,6 +41,13 @@ ElevationMap roughMap(int nx, int ny, double res, std::uint64_t seed) {
   });
 }
 
+// A few unknown cells (every 97th), so no disk of radius >= 1 cell is all unknown.
+ElevationMap withHoles(ElevationMap map) {
+  for (long i = 0; i < map.elevation().size(); i += 97)
+    map.elevation().data()[i] = std::numeric_limits<float>::quiet_NaN();
+  return map;
+}
+
 TerrainAnalysisParams paramsWithRadius(double radius_m) {
   TerrainAnalysisParams p;
   p.footprint_radius_m = radius_m;
@@ -228,8 +235,16 @@ TEST(TerrainAnalysis, StepGivesRoughnessAroundTheEdgeAndStepHeight) {
 }
 
 TEST(TerrainAnalysis, StepHeightEqualsBruteForceOverTheDisk) {
-  const auto map = roughMap(23, 17, 0.05, 7);
-  for (const double radius : {0.3, 0.17, 0.04}) {
+  // 1e6 m on 70x65 cells and 1.5 m (30 cells) on 300x61 take the large-disk path (van Herk /
+  // Gil-Werman per disk row);
+  // unknown cells are left out of max and min.
+  for (const auto& [map, radius] :
+       {std::pair{roughMap(23, 17, 0.05, 7), 0.3}, std::pair{roughMap(23, 17, 0.05, 7), 0.17},
+        std::pair{roughMap(23, 17, 0.05, 7), 0.04}, std::pair{roughMap(70, 65, 0.05, 8), 1e6},
+        std::pair{roughMap(70, 65, 0.05, 8), 0.9},
+        std::pair{withHoles(roughMap(70, 65, 0.05, 9)), 1e6},
+        std::pair{withHoles(roughMap(70, 65, 0.05, 9)), 0.3},
+        std::pair{withHoles(roughMap(300, 61, 0.05, 10)), 1.5}}) {
     Eigen::MatrixXf step;
     computeStepHeightLayer(map, paramsWithRadius(radius), step);
     const double limit = radius * radius * (1.0 + kDiskRadiusSlack);
@@ -237,8 +252,9 @@ TEST(TerrainAnalysis, StepHeightEqualsBruteForceOverTheDisk) {
       for (int ix = 0; ix < map.sizeX(); ++ix) {
         float lo = std::numeric_limits<float>::infinity(), hi = -lo;
         const Eigen::Vector2d c = map.geometry().cellCenter({ix, iy});
-        for (int jy = 0; jy < map.sizeY(); ++jy)
-          for (int jx = 0; jx < map.sizeX(); ++jx)
+        const int reach = static_cast<int>(std::min(radius / map.resolution() + 1.0, 1e4));
+        for (int jy = std::max(0, iy - reach); jy < std::min(map.sizeY(), iy + reach + 1); ++jy)
+          for (int jx = std::max(0, ix - reach); jx < std::min(map.sizeX(), ix + reach + 1); ++jx)
             if ((map.geometry().cellCenter({jx, jy}) - c).squaredNorm() <= limit) {
               lo = std::min(lo, map.at(jx, jy));
               hi = std::max(hi, map.at(jx, jy));
