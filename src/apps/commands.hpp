@@ -15,4 +15,9 @@ void addFollowCommand(CLI::App& app);
 /// `terranav bench table1`: the paper's Table 1 experiment.
 void addBenchTable1Command(CLI::App& app);
 
+/// `terranav plan`: one global planning query (grid or OMPL planner), printed and rendered.
+void addPlanCommand(CLI::App& app);
+/// `terranav bench ompl`: OMPL benchmark of every registered planner on the authors' maps.
+void addBenchOmplCommand(CLI::App& app);
+
 }  // namespace terranav::apps

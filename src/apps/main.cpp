@@ -12,5 +12,6 @@ int main(int argc, char** argv) {
   terranav::apps::addAnalyzeCommand(app);
   terranav::apps::addFollowCommand(app);
   terranav::apps::addBenchTable1Command(app);
+  terranav::apps::addPlanCommand(app);
   return terranav::apps::runApp(app, argc, argv);
 }

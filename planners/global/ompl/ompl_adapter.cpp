@@ -285,7 +285,8 @@ ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPt
   if (name == "rrtconnect") return std::make_shared<og::RRTConnect>(si);
   if (name == "rrtstar") return std::make_shared<og::RRTstar>(si);
   if (name == "informedrrtstar") return std::make_shared<og::InformedRRTstar>(si);
-  if (name == "bitstar") return std::make_shared<og::BITstar>(si);
+  // OMPL 1.5 names its default (k-nearest) BIT* "kBITstar".
+  if (name == "bitstar") return std::make_shared<og::BITstar>(si, "kBITstar");
   if (name == "abitstar") return std::make_shared<og::ABITstar>(si);
   if (name == "aitstar") return std::make_shared<og::AITstar>(si);
   if (name == "prmstar") return std::make_shared<og::PRMstar>(si);

@@ -1,0 +1,171 @@
+// terranav plan: one global planning query with any registered planner (grid A*/Theta* or an
+// OMPL planner), printed (status, length, cost, time, min clearance, max slope) and rendered.
+
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include <ompl/util/Console.h>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "terranav/core/error.hpp"
+#include "terranav/core/yaml_config.hpp"
+#include "terranav/planners/global/global_planner.hpp"
+#include "terranav/planners/global/ompl_adapter.hpp"
+#include "terranav/viz/map_figure.hpp"
+#include "terranav/viz/path_csv.hpp"
+
+namespace terranav::apps {
+
+namespace {
+
+struct PlanCommandOptions {
+  std::string input;
+  std::string authors_data;
+  std::string planner = "thetastar";
+  std::string start, goal;
+  int task_id = -1;
+  double time_limit_s = 1.0;
+  std::string objective = "terrain";
+  std::string params_file;
+  std::string csv;
+  std::string png;
+  std::uint32_t seed = 1;
+};
+
+/// Parses "x,y" or "x,y,yaw"; InputError names the option and the text.
+Pose2 parsePose(const std::string& text, const char* option, bool& yaw_given) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    std::size_t used = 0;
+    double d = 0.0;
+    try {
+      d = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    TERRANAV_REQUIRE(used == item.size() && used > 0 && std::isfinite(d), "plan", option,
+                     "expected x,y or x,y,yaw (numbers in metres and radians)", text);
+    v.push_back(d);
+  }
+  TERRANAV_REQUIRE(v.size() == 2 || v.size() == 3, "plan", option,
+                   "expected x,y or x,y,yaw (numbers in metres and radians)", text);
+  yaw_given = v.size() == 3;
+  return {v[0], v[1], yaw_given ? v[2] : 0.0};
+}
+
+void runPlan(const PlanCommandOptions& o) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  setOmplSeed(o.seed);
+  const Scenario scenario = loadInput(o.input, o.authors_data);
+  PlanRequest request;
+  request.planner = o.planner;
+  request.time_limit_s = o.time_limit_s;
+  request.objective = o.objective;
+  TERRANAV_REQUIRE(std::isfinite(o.time_limit_s) && o.time_limit_s > 0, "plan", "--time-limit",
+                   "must be positive", toText(o.time_limit_s));
+  if (o.task_id >= 0) {
+    TERRANAV_REQUIRE(o.start.empty() && o.goal.empty(), "plan", "--task",
+                     "give either --task or --start/--goal", toText(o.task_id));
+    const NavTask* task = nullptr;
+    for (const NavTask& t : scenario.tasks)
+      if (t.id == o.task_id) task = &t;
+    TERRANAV_REQUIRE(task != nullptr, o.input, "--task", "no task with this id", toText(o.task_id));
+    request.start = task->start;
+    request.goal = task->goal;
+    request.start_yaw_given = request.goal_yaw_given = false;
+  } else {
+    TERRANAV_REQUIRE(!o.start.empty() && !o.goal.empty(), "plan", "--start/--goal",
+                     "both are required unless --task is given", o.start + " " + o.goal);
+    request.start = parsePose(o.start, "--start", request.start_yaw_given);
+    request.goal = parsePose(o.goal, "--goal", request.goal_yaw_given);
+  }
+  std::unique_ptr<ConfigNode> params;
+  if (!o.params_file.empty()) {
+    const ConfigNode all = ConfigNode::loadFile(o.params_file);
+    all.allowOnly(plannerNames());
+    if (all.has(o.planner)) params = std::make_unique<ConfigNode>(all.child(o.planner));
+    request.planner_params = params.get();
+  }
+  PlanningSetup setup;
+  if (!scenario.robot_file.empty()) setup.robot = loadRobotParams(scenario.robot_file);
+  const TerrainPlanningContext context(scenario.map, setup);
+  const PlanResult r = planPath(context, request);
+
+  std::cout << std::fixed << std::setprecision(4) << displayName(scenario, o.input) << " "
+            << r.planner << ": status " << toString(r.status);
+  if (!r.path.empty())
+    std::cout << ", length " << r.metrics.length_m << " m, cost " << r.metrics.cost << ", time "
+              << r.time_s << " s, min clearance " << r.metrics.min_clearance_m << " m, max slope "
+              << r.metrics.max_slope_rad << " rad, re-check "
+              << (r.metrics.valid
+                      ? "valid"
+                      : std::string("INVALID (") + toString(r.metrics.first_fault) + ")");
+  else
+    std::cout << ", time " << r.time_s << " s";
+  std::cout << ", " << r.path.size() << " poses\n";
+
+  if (!o.csv.empty() && !r.path.empty()) {
+    viz::writePathCsv(r.path, o.csv);
+    std::cout << "wrote " << o.csv << "\n";
+  }
+  if (!o.png.empty()) {
+    viz::LayerFigureSpec spec;
+    spec.title = displayName(scenario, o.input) + ", " + r.planner + ": " + toString(r.status);
+    spec.colour_bar_label = "elevation [m]";
+    viz::Figure figure = viz::elevationFigure(scenario.map, spec);
+    const viz::Rgba blocked{0.35, 0.0, 0.45, 0.45};
+    figure.drawMask(context.searchGrid().free, 0, blocked);
+    figure.addLegendEntry("not valid at every heading", blocked);
+    if (!r.path.empty()) {
+      viz::LineStyle line;
+      line.colour = {0.85, 0.1, 0.1, 1.0};
+      line.width_px = 2.0;
+      figure.drawPath(r.path, line);
+      figure.addLegendEntry(r.planner + " path", line);
+    }
+    NavTask task;
+    task.start = r.start;
+    task.goal = r.goal;
+    viz::drawTasks(figure, {task});
+    figure.writePng(o.png);
+    std::cout << "wrote " << o.png << "\n";
+  }
+}
+
+std::string plannerList() {
+  std::string out;
+  for (const auto& n : plannerNames()) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+}  // namespace
+
+void addPlanCommand(CLI::App& app) {
+  auto o = std::make_shared<PlanCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "plan", "Plan one global path (grid A*/Theta* or an OMPL planner) and render it");
+  addInputArgument(*cmd, o->input);
+  addAuthorsDataOption(*cmd, o->authors_data);
+  cmd->add_option("--planner", o->planner, "One of: " + plannerList())->capture_default_str();
+  cmd->add_option("--start", o->start, "Start x,y[,yaw] in metres / radians");
+  cmd->add_option("--goal", o->goal, "Goal x,y[,yaw]");
+  cmd->add_option("--task", o->task_id, "Use this task of the scenario instead of --start/--goal");
+  cmd->add_option("--time-limit", o->time_limit_s, "Planner time limit, s")->capture_default_str();
+  cmd->add_option("--objective", o->objective, "terrain or length")->capture_default_str();
+  cmd->add_option("--planner-params", o->params_file,
+                  "YAML file {planner: {parameter: value}} of OMPL planner parameters");
+  cmd->add_option("--seed", o->seed, "OMPL seed (set once per process)")->capture_default_str();
+  cmd->add_option("--output,-o", o->csv, "Write the path as CSV (x,y,yaw)");
+  cmd->add_option("--png", o->png, "Render the path on the map into this PNG");
+  cmd->callback([o] { runPlan(*o); });
+}
+
+}  // namespace terranav::apps
