@@ -55,10 +55,26 @@ void CostParams::validate(const std::string& source) const {
 }
 
 CostParams readCostParams(const ConfigNode& node, const CostParams& defaults) {
-  node.allowOnly({"aggregation", "evaluation", "method", "footprint_radius", "collision_cost",
-                  "inflation_radius", "slope_crit", "roughness_crit", "goal_angle_threshold",
-                  "effort_v_scale", "effort_w_scale", "reference", "goal", "goal_angle", "backward",
-                  "control_effort", "slope_traversability", "slope", "roughness"});
+  node.allowOnly({"aggregation",
+                  "evaluation",
+                  "method",
+                  "footprint_radius",
+                  "collision_cost",
+                  "inflation_radius",
+                  "slope_crit",
+                  "roughness_crit",
+                  "require_clearance",
+                  "goal_angle_threshold",
+                  "effort_v_scale",
+                  "effort_w_scale",
+                  "reference",
+                  "goal",
+                  "goal_angle",
+                  "backward",
+                  "control_effort",
+                  "slope_traversability",
+                  "slope",
+                  "roughness"});
   CostParams p = defaults;
   if (node.has("aggregation")) {
     const ConfigNode c = node.child("aggregation");
@@ -97,6 +113,7 @@ CostParams readCostParams(const ConfigNode& node, const CostParams& defaults) {
   node.read("inflation_radius", p.inflation_radius_m);
   node.read("slope_crit", p.slope_crit_rad);
   node.read("roughness_crit", p.roughness_crit_m);
+  node.read("require_clearance", p.require_clearance);
   node.read("goal_angle_threshold", p.goal_angle_threshold_m);
   node.read("effort_v_scale", p.effort_v_scale_mps);
   node.read("effort_w_scale", p.effort_w_scale_radps);

@@ -71,7 +71,9 @@ TerrainState TerrainCostModel::fromValues(float slope, float rough, float cleara
       break;
     case TerrainMethod::kSlopeRoughness:
       s.known = known && std::isfinite(slope) && std::isfinite(rough);
-      s.collision = !s.known || slope > params_.slope_crit_rad || rough > params_.roughness_crit_m;
+      s.collision = !s.known || slope > params_.slope_crit_rad ||
+                    rough > params_.roughness_crit_m ||
+                    (params_.require_clearance && !(clearance >= params_.footprint_radius_m));
       break;
   }
   return s;
@@ -107,7 +109,7 @@ TerrainState TerrainCostModel::stateAt(double x, double y, TerrainEvaluation mod
     }
   }
   float clearance = layers_.distance_to_untraversable_m(cell->ix, cell->iy);
-  if (params_.method != TerrainMethod::kSlopeRoughness)
+  if (params_.method != TerrainMethod::kSlopeRoughness || params_.require_clearance)
     clearance = static_cast<float>(
         referenceDistanceToBlocked(layers_.traversable, map_.geometry(), {x, y}));
   return fromValues(slope, rough, clearance, known);

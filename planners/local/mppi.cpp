@@ -116,7 +116,10 @@ std::string toYaml(const ControllerPreset& p) {
     << "\n    collision_cost: " << c.collision_cost
     << "\n    inflation_radius: " << c.inflation_radius_m
     << "\n    slope_crit: " << c.slope_crit_rad << "\n    roughness_crit: " << c.roughness_crit_m
+
     << "\n    goal_angle_threshold: " << c.goal_angle_threshold_m << "\n";
+  // Written only when set: the default (false) keeps the text of the authors' presets as it was.
+  if (c.require_clearance) o << "    require_clearance: true\n";
   term("reference", c.reference);
   term("goal", c.goal);
   term("goal_angle", c.goal_angle);

@@ -1,5 +1,5 @@
-# The authors' Slope-Roughness parameter set (authors-experiments/data/config_slp_rgh.xml),
-# translated key by key. Keys follow Nav2's MPPI controller where the meaning is the same.
+# Tuned Slope-Traversability preset: authors_st.yaml with changes to beat the authors' Table 1 (each changed
+# line is commented). Keys follow Nav2's MPPI controller where the meaning is the same.
 name: terranav_st
 description: "Tuned MPPI, Slope-Traversability cost"
 mppi:
@@ -9,7 +9,7 @@ mppi:
   model_dt: 0.1            # model_dt
   temperature: 0.25        # temperature
   vx_std: 0.1              # v_std
-  wz_std: 0.5              # w_std
+  wz_std: 0.3              # less jitter in w
   vx_max: 0.5              # v_limit
   vx_min: -0.5             # v_limit (symmetric)
   wz_max: 1.3              # w_limit
@@ -25,7 +25,7 @@ costs:
   aggregation: max         # the authors' code: maximum along the rollout, critical values
   evaluation: precomputed
   footprint_radius: 0.3    # footprint_radius
-  inflation_radius: 0.75   # inflation_radius
+  inflation_radius: 0.6    # closer to edges: shorter detours
   slope_crit: 0.2          # slope_crit
   roughness_crit: 0.01     # roughness_crit
   goal_angle_threshold: 0.2  # threshold_to_consider_goal_angle
@@ -40,5 +40,5 @@ costs:
 terrain:
   footprint_radius_m: 0.3  # footprint_radius
   sock_delta_m: 0.15       # slope_traversability_delta
-  sock_lambda: 5.0         # slope_traversability_lambda
+  sock_lambda: 10.0        # pit edges (0.05 m) become untraversable
   sock_alpha: 0.5          # slope_traversability_alpha

@@ -68,6 +68,10 @@ struct CostParams {
   CostTerm roughness{true, 1000.0, 1.0};
   double slope_crit_rad = 0.2;
   double roughness_crit_m = 0.01;
+  /// Slope-Roughness only: also count a state whose clearance to the nearest untraversable
+  /// cell is below the footprint radius as a collision (the plane fit alone averages a steep
+  /// edge at the rim of the disk away).
+  bool require_clearance = false;
 
   double footprint_radius_m = 0.3;
   Aggregation aggregation = Aggregation::kMax;
@@ -83,7 +87,8 @@ struct CostParams {
 /// Reads a `costs:` mapping strictly (unknown keys are errors listing the valid ones). Keys:
 /// aggregation (sum|max), evaluation (precomputed|reference), method (none|slope_traversability|
 /// slope_roughness), footprint_radius, collision_cost, inflation_radius, slope_crit,
-/// roughness_crit, goal_angle_threshold, effort_v_scale, effort_w_scale, and one mapping
+/// roughness_crit, require_clearance, goal_angle_threshold, effort_v_scale, effort_w_scale, and
+/// one mapping
 /// {enabled, cost_weight, cost_power} per term: reference, goal, goal_angle, backward,
 /// control_effort, slope_traversability, slope, roughness. Missing keys keep `defaults`.
 CostParams readCostParams(const ConfigNode& node, const CostParams& defaults = {});
