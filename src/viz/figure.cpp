@@ -75,8 +75,14 @@ struct Figure::Impl {
   cairo_t* cr = nullptr;
   std::vector<LegendEntry> legend;
   bool legend_drawn = false;
-  // Pixel positions of drawn markers and polyline vertices: the legend goes where fewest are.
-  std::vector<Eigen::Vector2d> occupied;
+  // What the legend should not cover: drawn markers (weighty: a hidden marker loses
+  // information) and points along polylines, in pixels.
+  struct Occupied {
+    Eigen::Vector2d p;
+    double radius;
+    long weight;
+  };
+  std::vector<Occupied> occupied;
 
   ~Impl() {
     if (cr) cairo_destroy(cr);
@@ -177,32 +183,33 @@ struct Figure::Impl {
     for (const auto& e : legend) label_w = std::max(label_w, textWidth(e.label));
     const double box_w = pad + symbol_w + pad + label_w + pad;
     const double box_h = pad + row * legend.size() + pad * 0.5;
-    // Candidate places inside the plot, in order of preference: the corners, then the middle
-    // of the top and bottom edges; the first with the fewest markers and path points wins.
+    // Candidate places inside the plot, in order of preference: the corners, then the middles
+    // of the edges, then the centre; the first that covers the least wins.
     const double inset = px(8.0);
-    const double left = plot.x0 + inset;
-    const double right = plot.x0 + plot.width - box_w - inset;
-    const double centre = plot.x0 + (plot.width - box_w) / 2;
-    const double top = plot.y0 + inset;
-    const double bottom = plot.y0 + plot.height - box_h - inset;
-    const double candidates[][2] = {{right, top},   {left, top},   {right, bottom},
-                                    {left, bottom}, {centre, top}, {centre, bottom}};
-    double x0 = right;
-    double y0 = top;
+    const double xs[] = {plot.x0 + plot.width - box_w - inset, plot.x0 + inset,
+                         plot.x0 + (plot.width - box_w) / 2};
+    const double ys[] = {plot.y0 + inset, plot.y0 + plot.height - box_h - inset,
+                         plot.y0 + (plot.height - box_h) / 2};
+    const int order[][2] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}, {2, 0}, {2, 1}, {0, 2}, {1, 2}, {2, 2}};
+    double x0 = xs[0];
+    double y0 = ys[0];
     long best = -1;
-    const double margin = px(6.0);
-    for (const auto& c : candidates) {
-      long count = 0;
-      for (const auto& p : occupied) {
-        if (p.x() > c[0] - margin && p.x() < c[0] + box_w + margin && p.y() > c[1] - margin &&
-            p.y() < c[1] + box_h + margin) {
-          ++count;
+    const double margin = px(4.0);
+    for (const auto& o : order) {
+      const double cx = xs[o[0]];
+      const double cy = ys[o[1]];
+      long cost = 0;
+      for (const auto& item : occupied) {
+        const double r = item.radius + margin;
+        if (item.p.x() > cx - r && item.p.x() < cx + box_w + r && item.p.y() > cy - r &&
+            item.p.y() < cy + box_h + r) {
+          cost += item.weight;
         }
       }
-      if (best < 0 || count < best) {
-        best = count;
-        x0 = c[0];
-        y0 = c[1];
+      if (best < 0 || cost < best) {
+        best = cost;
+        x0 = cx;
+        y0 = cy;
       }
     }
     cairo_save(cr);
@@ -455,7 +462,7 @@ void Figure::drawMask(const MaskLayer& mask, std::uint8_t value, const Rgba& col
 
 void Figure::drawMarker(const Eigen::Vector2d& point, const MarkerStyle& style) {
   const Eigen::Vector2d p = worldToPixel(point);
-  impl_->occupied.push_back(p);
+  impl_->occupied.push_back({p, impl_->px(style.radius_px), 10});
   cairo_save(impl_->cr);
   cairo_set_dash(impl_->cr, nullptr, 0, 0.0);
   impl_->drawMarkerAt(p.x(), p.y(), style);
@@ -471,6 +478,7 @@ void Figure::drawPolyline(const std::vector<Eigen::Vector2d>& points, const Line
   f.lineStyle(style);
   cairo_new_path(f.cr);
   bool started = false;
+  Eigen::Vector2d previous = Eigen::Vector2d::Zero();
   for (const auto& q : points) {
     if (!std::isfinite(q.x()) || !std::isfinite(q.y())) {
       started = false;  // a non-finite point breaks the line
@@ -478,14 +486,17 @@ void Figure::drawPolyline(const std::vector<Eigen::Vector2d>& points, const Line
     }
     const Eigen::Vector2d p = worldToPixel(q);
     // Remember the line every few pixels so long straight segments count for the legend.
-    if (started && !f.occupied.empty()) {
-      const Eigen::Vector2d from = f.occupied.back();
+    const double half_width = f.px(style.width_px) / 2;
+    if (started) {
+      const Eigen::Vector2d from = previous;
       const int steps = static_cast<int>((p - from).norm() / f.px(10.0));
       for (int k = 1; k <= steps && steps < 10000; ++k) {
-        f.occupied.push_back(from + (p - from) * (static_cast<double>(k) / (steps + 1)));
+        const Eigen::Vector2d mid = from + (p - from) * (static_cast<double>(k) / (steps + 1));
+        f.occupied.push_back({mid, half_width, 1});
       }
     }
-    f.occupied.push_back(p);
+    f.occupied.push_back({p, half_width, 1});
+    previous = p;
     if (started) {
       cairo_line_to(f.cr, p.x(), p.y());
     } else {
@@ -575,7 +586,7 @@ void Figure::drawAxes(const std::string& x_label, const std::string& y_label) {
     cairo_stroke(cr);
     f.text(formatTick(v, x_step), x, y + tick + f.px(4.0), 0.5, 0.0);
   }
-  const int target_y = std::max(2, static_cast<int>(f.plot.height / f.px(75.0)));
+  const int target_y = std::max(2, static_cast<int>(f.plot.height / f.px(60.0)));
   const auto ys = niceTicks(g.origin.y(), g.maxCorner().y(), target_y);
   const double y_step = ys.size() > 1 ? ys[1] - ys[0] : g.lengthY();
   double max_label = 0.0;

@@ -218,6 +218,23 @@ TEST(FigureTest, LegendTitleAxesAndColourBarPaintOutsideAndInside) {
   EXPECT_GT(dark, 20);
 }
 
+TEST(FigureTest, LegendAvoidsMarkers) {
+  const GridGeometry g = geometry10x5();
+  Figure figure(g, {600});
+  figure.drawLayer(Eigen::MatrixXf::Zero(g.size_x, g.size_y), Colormap::byName("grey"), {0, 1});
+  const MarkerStyle red{MarkerShape::kCircle, {1, 0, 0, 1}, {1, 0, 0, 1}, 8.0, 1.0};
+  figure.drawMarker({4.3, 2.0}, red);  // in the top-right corner, the legend's first choice
+  figure.addLegendEntry("marker", red);
+  const RasterImage image = roundTrip(figure, "legend_place");
+  const Eigen::Vector2d m = figure.worldToPixel({4.3, 2.0});
+  EXPECT_TRUE(near(image.pixel(int(m.x()), int(m.y())), {1, 0, 0, 1}, 0.02));
+  // The legend moved to the top-left corner: white box over the black layer there.
+  const PixelRect plot = figure.plotArea();
+  const Rgba top_left =
+      image.pixel(int(plot.x0 + 12 * figure.scale()), int(plot.y0 + 12 * figure.scale()));
+  EXPECT_GT(relativeLuminance(top_left), 0.5);  // 85 % white over black
+}
+
 TEST(FigureTest, VectorDocumentsAndFormatByExtension) {
   const GridGeometry g = geometry10x5();
   Figure figure(g, {500});
