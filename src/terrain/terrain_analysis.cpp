@@ -477,8 +477,9 @@ void computePlaneFitLayers(const ElevationMap& map, const TerrainAnalysisParams&
   const int r = static_cast<int>(half.size()) - 1;
   const bool has_unknown = summary.known < map.geometry().cellCount();
   const bool allow_unknown = params.unknown_is_traversable;
-  RowPrefixRing prefix(map.elevation(), 2 * r + 1, r, 0.5 * (summary.min + summary.max),
-                       has_unknown, has_unknown && allow_unknown);
+  RowPrefixRing prefix(map.elevation(), std::min(2 * r + 1, ny), r,
+                       0.5 * (summary.min + summary.max), has_unknown,
+                       has_unknown && allow_unknown);
   const double inv_res2 = 1.0 / (res * res);
 
   // Every row goes through the vectorised block fit when the map is at least a block wide and
