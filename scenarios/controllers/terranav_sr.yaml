@@ -9,7 +9,7 @@ mppi:
   model_dt: 0.1            # model_dt
   temperature: 0.25        # temperature
   vx_std: 0.1              # v_std
-  wz_std: 0.3              # less jitter in w
+  wz_std: 0.5              # w_std
   vx_max: 0.5              # v_limit
   vx_min: -0.5             # v_limit (symmetric)
   wz_max: 1.3              # w_limit
@@ -28,7 +28,6 @@ costs:
   inflation_radius: 0.75   # inflation_radius
   slope_crit: 0.2          # slope_crit
   roughness_crit: 0.01     # roughness_crit
-  require_clearance: true  # SR also keeps the footprint off untraversable cells
   goal_angle_threshold: 0.2  # threshold_to_consider_goal_angle
   reference: {enabled: true, cost_weight: 2.0, cost_power: 1.0}    # reference_cost_*
   goal: {enabled: true, cost_weight: 30.0, cost_power: 1.0}        # goal_cost_*

@@ -9,7 +9,7 @@ mppi:
   model_dt: 0.1            # model_dt
   temperature: 0.25        # temperature
   vx_std: 0.1              # v_std
-  wz_std: 0.3              # less jitter in w
+  wz_std: 0.5              # w_std
   vx_max: 0.5              # v_limit
   vx_min: -0.5             # v_limit (symmetric)
   wz_max: 1.3              # w_limit
@@ -25,7 +25,7 @@ costs:
   aggregation: max         # the authors' code: maximum along the rollout, critical values
   evaluation: precomputed
   footprint_radius: 0.3    # footprint_radius
-  inflation_radius: 0.6    # closer to edges: shorter detours
+  inflation_radius: 0.5    # closer to edges: shorter detours
   slope_crit: 0.2          # slope_crit
   roughness_crit: 0.01     # roughness_crit
   goal_angle_threshold: 0.2  # threshold_to_consider_goal_angle
@@ -34,11 +34,11 @@ costs:
   goal_angle: {enabled: true, cost_weight: 1.0, cost_power: 1.0}   # goal_angle_cost_*
   backward: {enabled: true, cost_weight: 50.0, cost_power: 1.0}    # backward_motion_cost_weight
   control_effort: {enabled: false, cost_weight: 1.0, cost_power: 1.0}
-  slope_traversability: {enabled: true, cost_weight: 20.0, cost_power: 1.0}  # slope_traversability_cost_*
+  slope_traversability: {enabled: true, cost_weight: 10.0, cost_power: 1.0}  # halved: shorter detours
   slope: {enabled: true, cost_weight: 10.0, cost_power: 1.0}       # slope_cost_*
   roughness: {enabled: true, cost_weight: 1000.0, cost_power: 1.0} # roughness_cost_*
 terrain:
   footprint_radius_m: 0.3  # footprint_radius
   sock_delta_m: 0.15       # slope_traversability_delta
-  sock_lambda: 10.0        # pit edges (0.05 m) become untraversable
+  sock_lambda: 5.0         # slope_traversability_lambda
   sock_alpha: 0.5          # slope_traversability_alpha
