@@ -33,10 +33,6 @@ struct RenderOptions {
   std::vector<double> zrange;
 };
 
-// Untraversable cells: translucent dark violet, readable over every terrain colour and distinct
-// from the green/red task markers.
-const viz::Rgba kUntraversable{0.45, 0.05, 0.55, 0.45};
-
 void runRender(const RenderOptions& o) {
   const Scenario scenario = loadInput(o.input, o.authors_data);
   const ElevationMap& map = scenario.map;
@@ -77,10 +73,7 @@ void runRender(const RenderOptions& o) {
 
   if (o.untraversable) {
     const TerrainLayers layers = analyzeTerrain(map, TerrainAnalysisParams{});
-    figure.drawMask(layers.traversable, 0, kUntraversable);
-    if ((layers.traversable.array() == 0).any()) {
-      figure.addLegendEntry("untraversable", kUntraversable);
-    }
+    viz::drawUntraversable(figure, layers.traversable);
   }
   for (std::size_t i = 0; i < paths.size(); ++i) {
     viz::LineStyle style;

@@ -24,6 +24,15 @@ Figure elevationFigure(const ElevationMap& map, const LayerFigureSpec& spec,
   return layerFigure(map.elevation(), map.geometry(), spec, &relief);
 }
 
+Rgba untraversableColour() { return {0.45, 0.05, 0.55, 0.45}; }
+
+void drawUntraversable(Figure& figure, const MaskLayer& traversable) {
+  figure.drawMask(traversable, 0, untraversableColour());
+  if ((traversable.array() == 0).any()) {
+    figure.addLegendEntry("untraversable", untraversableColour());
+  }
+}
+
 MarkerStyle startMarkerStyle() {
   return {MarkerShape::kCircle, {0.0, 0.55, 0.0, 1.0}, {0.0, 0.0, 0.0, 1.0}, 8.0, 1.3};
 }

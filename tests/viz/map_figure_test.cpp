@@ -112,6 +112,30 @@ TEST(MapFigureTest, TasksAreGreenStartsAndRedGoalsWithLegend) {
   EXPECT_LT(goal.g, 0.2);
 }
 
+TEST(MapFigureTest, UntraversableCellsAreTintedAndListedOnlyWhenPresent) {
+  const ElevationMap map = tiltedPlane();
+  LayerFigureSpec spec;
+  spec.width_px = 600;
+  spec.colormap = "grey";
+  const HillshadeParams no_shade{315.0, 45.0, 1.0, 0.0};
+  Figure all_free = elevationFigure(map, spec, no_shade);
+  drawUntraversable(all_free, MaskLayer::Ones(map.sizeX(), map.sizeY()));
+  EXPECT_EQ(all_free.legendEntryCount(), 0);
+
+  MaskLayer mask = MaskLayer::Ones(map.sizeX(), map.sizeY());
+  mask.block(0, 0, 10, 10).setZero();  // x in [-3, -2), y in [-2, -1)
+  Figure figure = elevationFigure(map, spec, no_shade);
+  drawUntraversable(figure, mask);
+  EXPECT_EQ(figure.legendEntryCount(), 1);
+  const RasterImage image = render(figure, "untraversable");
+  const Eigen::Vector2d blocked = figure.worldToPixel({-2.5, -1.5});
+  const Eigen::Vector2d free = figure.worldToPixel({-2.5, 1.5});  // same height, not blocked
+  const Rgba b = image.pixel(int(blocked.x()), int(blocked.y()));
+  const Rgba f = image.pixel(int(free.x()), int(free.y()));
+  EXPECT_NEAR(f.r, f.g, 0.01);  // grey
+  EXPECT_GT(b.b - b.g, 0.1);    // violet tint
+}
+
 TEST(MapFigureTest, PathGroupsShareOneStyleAndOneLegendEntry) {
   const ElevationMap map = tiltedPlane();
   LayerFigureSpec spec;

@@ -29,6 +29,14 @@ Figure layerFigure(const Eigen::MatrixXf& layer, const GridGeometry& geometry,
 Figure elevationFigure(const ElevationMap& map, const LayerFigureSpec& spec,
                        const HillshadeParams& hillshade = {});
 
+/// Colour of untraversable cells: translucent dark violet, readable over every terrain colour and
+/// distinct from the green/red task markers.
+Rgba untraversableColour();
+
+/// Paints the cells with traversable == 0 in untraversableColour() and, if there are any, adds
+/// the legend entry "untraversable".
+void drawUntraversable(Figure& figure, const MaskLayer& traversable);
+
 /// Marker style of task starts (green) and goals (red), as in the paper's Fig. 1.
 MarkerStyle startMarkerStyle();
 MarkerStyle goalMarkerStyle();
