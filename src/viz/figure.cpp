@@ -290,6 +290,11 @@ std::string formatTick(double value, double step) {
   int decimals = 0;
   if (step > 0.0 && std::isfinite(step)) {
     decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
+    // Steps such as 0.25 need one more decimal than their leading digit.
+    auto scaled = [&](int d) { return step * std::pow(10.0, d); };
+    while (decimals < 6 && std::abs(scaled(decimals) - std::round(scaled(decimals))) > 1e-6) {
+      ++decimals;
+    }
   }
   char buffer[64];
   std::snprintf(buffer, sizeof(buffer), "%.*f", std::min(decimals, 6), value);

@@ -94,6 +94,9 @@ TEST(TicksTest, NiceStepsAndLabels) {
   EXPECT_NEAR(small.back(), 2.5, 1e-12);
   EXPECT_EQ(formatTick(0.5, 0.5), "0.5");
   EXPECT_EQ(formatTick(4.0, 2.0), "4");
+  EXPECT_EQ(formatTick(0.25, 0.25), "0.25");
+  EXPECT_EQ(formatTick(2.5, 0.5), "2.5");
+  EXPECT_EQ(formatTick(-1.0, 0.002), "-1.000");
   EXPECT_EQ(formatTick(-1e-17, 0.05), "0.00");
 }
 
