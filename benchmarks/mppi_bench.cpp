@@ -126,15 +126,17 @@ BENCHMARK(BM_BareRolloutPlusLookup)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ControlStepAuthorsSRReference)->Unit(benchmark::kMicrosecond)->MinTime(1.0);
 BENCHMARK(BM_ControlStepAuthorsSTReference)->Unit(benchmark::kMicrosecond)->MinTime(1.0);
 
-/// Keeps each benchmark's real time per iteration (microseconds) for the ratios.
+/// Keeps each benchmark's CPU time per iteration (microseconds) for the ratios.
 class CapturingReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs) {
       if (r.run_type == Run::RT_Iteration) {
-        times_us[r.benchmark_name()] = r.GetAdjustedRealTime();
+        // CPU time of the (single-threaded) benchmark: robust on a shared machine.
+        const std::string name = r.run_name.function_name;
+        times_us[name] = r.GetAdjustedCPUTime();
         const auto it = r.counters.find("sample_steps");
-        if (it != r.counters.end()) sample_steps[r.benchmark_name()] = it->second.value;
+        if (it != r.counters.end()) sample_steps[name] = it->second.value;
       }
     }
     ConsoleReporter::ReportRuns(runs);
@@ -156,7 +158,7 @@ int main(int argc, char** argv) {
     return t.at(name) * 1e3 / reporter.sample_steps.at(name);
   };
   const auto have = [&](const char* name) { return t.count(name) > 0; };
-  std::printf("\nns per sample-step (one rollout state incl. its cost):\n");
+  std::printf("\nCPU time per sample-step (one rollout state incl. its cost):\n");
   for (const auto& [name, us] : t)
     std::printf("  %-36s %8.2f ns  (%.1f us per call)\n", name.c_str(), nsPerSampleStep(name), us);
   if (have("BM_BareRolloutPlusLookup")) {
