@@ -16,6 +16,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "terranav/core/atomic_file.hpp"
 #include "terranav/core/error.hpp"
 #include "terranav/terrain/map_io.hpp"
 #include "terranav/terrain/terrain_analysis.hpp"
@@ -29,6 +30,7 @@ struct AnalyzeOptions {
   std::string input;
   std::string authors_data;
   std::string export_dir;
+  std::string summary_file;
   TerrainAnalysisParams params;
   int width_px = 900;
 };
@@ -63,6 +65,7 @@ Percentiles percentiles(const Eigen::MatrixXf& layer) {
 
 std::string fixed(double v, int decimals) {
   if (std::isnan(v)) return "n/a";
+  if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;  // no "-0.00"
   std::ostringstream s;
   s << std::fixed << std::setprecision(decimals) << v;
   return s.str();
@@ -158,36 +161,46 @@ void runAnalyze(const AnalyzeOptions& o) {
   const Percentiles dist = percentiles(layers.distance_to_untraversable_m);
   constexpr double kDeg = 180.0 / M_PI;
 
-  std::cout << "map:         " << name << " (" << o.input << ")\n"
-            << "size:        " << g.size_x << " x " << g.size_y << " cells, "
-            << fixed(g.lengthX(), 2) << " m x " << fixed(g.lengthY(), 2) << " m\n"
-            << "resolution:  " << fixed(g.resolution, 3) << " m\n"
-            << "extent:      x " << fixed(g.origin.x(), 2) << " .. " << fixed(g.maxCorner().x(), 2)
-            << " m, y " << fixed(g.origin.y(), 2) << " .. " << fixed(g.maxCorner().y(), 2) << " m\n"
-            << "height:      "
-            << (range ? fixed(range->first, 3) + " .. " + fixed(range->second, 3) + " m"
-                      : std::string("no known cell"))
-            << "\n"
-            << "known:       " << percent(known, cells) << " (" << known << " of " << g.cellCount()
-            << " cells)\n"
-            << "parameters:  radius " << fixed(o.params.footprint_radius_m, 3) << " m, delta "
-            << fixed(o.params.sock_delta_m, 3) << " m (" << o.params.sockDeltaCells(g.resolution)
-            << " cells), lambda " << o.params.sock_lambda << ", alpha " << o.params.sock_alpha
-            << "\n"
-            << "traversable: " << percent(traversable, cells) << " of all cells, "
-            << percent(traversable, known) << " of known (p > 0.5, " << traversable << " cells)\n"
-            << "slope:       p50 " << fixed(slope.p50 * kDeg, 2) << ", p90 "
-            << fixed(slope.p90 * kDeg, 2) << ", p99 " << fixed(slope.p99 * kDeg, 2) << ", max "
-            << fixed(slope.max * kDeg, 2) << " deg (" << slope.count << " cells with a fit)\n"
-            << "roughness:   p50 " << fixed(rough.p50, 4) << ", p90 " << fixed(rough.p90, 4)
-            << ", p99 " << fixed(rough.p99, 4) << ", max " << fixed(rough.max, 4) << " m\n"
-            << "step height: max " << fixed(step.max, 3) << " m (p99 " << fixed(step.p99, 3)
-            << " m)\n"
-            << "distance to untraversable: "
-            << (dist.count > 0 ? "max " + fixed(dist.max, 2) + " m"
-                               : std::string("+inf (no untraversable cell)"))
-            << "\n"
-            << "analysis time: " << fixed(analysis_ms, analysis_ms < 10.0 ? 3 : 1) << " ms\n";
+  // One row per line of the summary; the Markdown file leaves out the (machine-dependent) time.
+  const std::vector<std::pair<std::string, std::string>> rows = {
+      {"map", name + " (" + o.input + ")"},
+      {"size", std::to_string(g.size_x) + " x " + std::to_string(g.size_y) + " cells, " +
+                   fixed(g.lengthX(), 2) + " m x " + fixed(g.lengthY(), 2) + " m"},
+      {"resolution", fixed(g.resolution, 3) + " m"},
+      {"extent", "x " + fixed(g.origin.x(), 2) + " .. " + fixed(g.maxCorner().x(), 2) + " m, y " +
+                     fixed(g.origin.y(), 2) + " .. " + fixed(g.maxCorner().y(), 2) + " m"},
+      {"height", range ? fixed(range->first, 3) + " .. " + fixed(range->second, 3) + " m"
+                       : std::string("no known cell")},
+      {"known", percent(known, cells) + " (" + std::to_string(known) + " of " +
+                    std::to_string(g.cellCount()) + " cells)"},
+      {"parameters", "radius " + fixed(o.params.footprint_radius_m, 3) + " m, delta " +
+                         fixed(o.params.sock_delta_m, 3) + " m (" +
+                         std::to_string(o.params.sockDeltaCells(g.resolution)) +
+                         " cells), lambda " + fixed(o.params.sock_lambda, 3) + ", alpha " +
+                         fixed(o.params.sock_alpha, 3)},
+      {"traversable", percent(traversable, cells) + " of all cells, " +
+                          percent(traversable, known) + " of known (p > 0.5, " +
+                          std::to_string(traversable) + " cells)"},
+      {"slope", "p50 " + fixed(slope.p50 * kDeg, 2) + ", p90 " + fixed(slope.p90 * kDeg, 2) +
+                    ", p99 " + fixed(slope.p99 * kDeg, 2) + ", max " + fixed(slope.max * kDeg, 2) +
+                    " deg (" + std::to_string(slope.count) + " cells with a fit)"},
+      {"roughness", "p50 " + fixed(rough.p50, 4) + ", p90 " + fixed(rough.p90, 4) + ", p99 " +
+                        fixed(rough.p99, 4) + ", max " + fixed(rough.max, 4) + " m"},
+      {"step height", "max " + fixed(step.max, 3) + " m (p99 " + fixed(step.p99, 3) + " m)"},
+      {"distance to untraversable", dist.count > 0 ? "max " + fixed(dist.max, 2) + " m"
+                                                   : std::string("+inf (no untraversable cell)")},
+  };
+  for (const auto& [label, value] : rows) {
+    std::cout << std::left << std::setw(27) << (label + ":") << value << "\n";
+  }
+  std::cout << std::setw(27) << "analysis time:" << fixed(analysis_ms, analysis_ms < 10.0 ? 3 : 1)
+            << " ms\n";
+  if (!o.summary_file.empty()) {
+    std::string md = "# Terrain analysis: " + name + "\n\n| quantity | value |\n|---|---|\n";
+    for (const auto& [label, value] : rows) md += "| " + label + " | " + value + " |\n";
+    writeFileAtomically(o.summary_file, md);
+    std::cout << "wrote " << o.summary_file << "\n";
+  }
   if (slope.count == 0 && known > 0) {
     std::cout << "note: no plane fit anywhere: the disk of radius "
               << fixed(o.params.footprint_radius_m, 3) << " m holds fewer than 3 known cells at "
@@ -209,6 +222,9 @@ void addAnalyzeCommand(CLI::App& app) {
   cmd->add_option("--export", o->export_dir,
                   "Write every layer as <DIR>/<layer>.asc and a figure <DIR>/<layer>.png")
       ->type_name("DIR");
+  cmd->add_option("--summary", o->summary_file,
+                  "Also write the summary as a Markdown table (without the timing)")
+      ->type_name("FILE.md");
   cmd->add_option("--radius", o->params.footprint_radius_m, "Plane-fit / step-height disk radius")
       ->type_name("M")
       ->capture_default_str();

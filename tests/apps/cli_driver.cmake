@@ -178,7 +178,11 @@ tasks:
 
 elseif(CASE STREQUAL "analyze_export")
   run(0 analyze "${MAP}" --export "${WORK_DIR}/layers" --radius 0.5 --delta 0.5 --lambda 4
-      --alpha 0.5 --width 400)
+      --alpha 0.5 --width 400 --summary "${WORK_DIR}/summary.md")
+  file(READ "${WORK_DIR}/summary.md" summary)
+  if(NOT summary MATCHES "\\| traversable \\| " OR summary MATCHES "analysis time")
+    message(FATAL_ERROR "analyze --summary wrote a wrong table:\n${summary}")
+  endif()
   foreach(word "8 x 6 cells" "4.00 m x 3.00 m" "resolution" "-0.000 .. 0.600 m" "known"
           "97.9 %" "traversable" "slope" "p50" "p90" "p99" "max" "roughness" "step height"
           "analysis time")
