@@ -13,5 +13,6 @@ int main(int argc, char** argv) {
   terranav::apps::addFollowCommand(app);
   terranav::apps::addBenchTable1Command(app);
   terranav::apps::addPlanCommand(app);
+  terranav::apps::addBenchOmplCommand(app);
   return terranav::apps::runApp(app, argc, argv);
 }

@@ -22,6 +22,8 @@
 #include <ompl/geometric/planners/rrt/TRRT.h>
 #include <ompl/geometric/planners/sst/SST.h>
 
+#include <ompl/config.h>
+
 #include "terranav/core/error.hpp"
 #include "terranav/core/yaml_config.hpp"
 
@@ -59,7 +61,9 @@ Pose2 toPose(const ob::State* state) {
 void fromPose(const Pose2& pose, ob::State* state) {
   auto* se2 = state->as<ob::SE2StateSpace::StateType>();
   se2->setXY(pose.x, pose.y);
-  se2->setYaw(pose.yaw);
+  // OMPL's SO2 accepts [-pi, pi): map wrapAngle's +pi to -pi.
+  const double yaw = wrapAngle(pose.yaw);
+  se2->setYaw(yaw >= M_PI ? yaw - 2.0 * M_PI : yaw);
 }
 
 TerrainValidityChecker::TerrainValidityChecker(const ob::SpaceInformationPtr& si,
@@ -272,8 +276,10 @@ bool isGridPlanner(const std::string& name) {
   return name == "astar" || name == "thetastar" || name == "lazythetastar";
 }
 
-ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si,
-                           const TerrainPlanningContext& context, ObjectiveKind objective) {
+namespace {
+
+ob::PlannerPtr makeUnnamedPlanner(const std::string& name, const ob::SpaceInformationPtr& si,
+                                  const TerrainPlanningContext& context, ObjectiveKind objective) {
   if (isGridPlanner(name)) {
     CostGrid grid = context.searchGrid();
     if (objective == ObjectiveKind::kLength) grid = uniformCostGrid(grid.geometry, grid.free);
@@ -286,7 +292,7 @@ ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPt
   if (name == "rrtstar") return std::make_shared<og::RRTstar>(si);
   if (name == "informedrrtstar") return std::make_shared<og::InformedRRTstar>(si);
   // OMPL 1.5 names its default (k-nearest) BIT* "kBITstar".
-  if (name == "bitstar") return std::make_shared<og::BITstar>(si, "kBITstar");
+  if (name == "bitstar") return std::make_shared<og::BITstar>(si, "kBITstar");  // renamed below
   if (name == "abitstar") return std::make_shared<og::ABITstar>(si);
   if (name == "aitstar") return std::make_shared<og::AITstar>(si);
   if (name == "prmstar") return std::make_shared<og::PRMstar>(si);
@@ -308,6 +314,16 @@ ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPt
                   "unknown planner; valid: " + joined(plannerNames()), name);
 }
 
+}  // namespace
+
+ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si,
+                           const TerrainPlanningContext& context, ObjectiveKind objective) {
+  // Registry names everywhere (logs, tables), not OMPL's class names.
+  ob::PlannerPtr planner = makeUnnamedPlanner(name, si, context, objective);
+  planner->setName(name);
+  return planner;
+}
+
 void applyPlannerParams(ob::Planner& planner, const ConfigNode& params) {
   if (!params.isMap()) params.fail("expected a mapping of planner parameters");
   std::vector<std::string> valid;
@@ -321,6 +337,16 @@ void applyPlannerParams(ob::Planner& planner, const ConfigNode& params) {
     TERRANAV_REQUIRE(planner.params().setParam(key, value), params.source(), params.keyPath(key),
                      "value rejected by " + planner.getName(), value);
   }
+}
+
+std::string benchmarkLogText(const ompl::tools::Benchmark& benchmark) {
+  std::ostringstream log;
+  benchmark.saveResultsToStream(log);
+  const std::string text = log.str();
+  const std::string version = "OMPL version " + std::to_string(OMPL_MAJOR_VERSION) + "." +
+                              std::to_string(OMPL_MINOR_VERSION) + "." +
+                              std::to_string(OMPL_PATCH_VERSION);
+  return version + text.substr(std::min(text.find('\n'), text.size()));
 }
 
 }  // namespace terranav

@@ -16,6 +16,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/tools/benchmark/Benchmark.h>
 
 #include "terranav/core/pose.hpp"
 #include "terranav/planners/global/grid_planner.hpp"
@@ -141,5 +142,9 @@ ompl::base::PlannerPtr makePlanner(const std::string& name,
 /// Sets the planner's OMPL parameters from a YAML mapping {param: value}; an unknown
 /// parameter or a value OMPL rejects is an InputError naming the file, key and valid names.
 void applyPlannerParams(ompl::base::Planner& planner, const ConfigNode& params);
+
+/// The benchmark's results in OMPL's .log format with a correct first line "OMPL version
+/// 1.5.2" (Debian's OMPL_VERSION is empty, so saveResultsToStream alone writes "OMPL version ").
+std::string benchmarkLogText(const ompl::tools::Benchmark& benchmark);
 
 }  // namespace terranav
