@@ -134,11 +134,20 @@ TEST(CostTerms, SumAndMaxAggregationOfSlope) {
 }
 
 TEST(CostTerms, CriticalValuesAndClearanceMakeCollisions) {
-  const Fixture f;
+  Fixture f;
   const TerrainCostModel sr(f.map, f.layers, srParams(Aggregation::kMax));
   EXPECT_FALSE(sr.stateAt(20 * 0.05 + 0.01, 1.0).collision);  // slope 0.20 is not over 0.2
   EXPECT_TRUE(sr.stateAt(21 * 0.05 + 0.01, 1.0).collision);   // 0.21 is
   EXPECT_TRUE(sr.stateAt(-0.1, 1.0).collision);               // off the map
+  // With the clearance requirement SR also refuses footprints over untraversable cells.
+  CostParams guarded = srParams(Aggregation::kMax);
+  guarded.require_clearance = true;
+  f.layers.slope_rad.setZero();  // only the clearance can make a collision now
+  const TerrainCostModel flat_guarded(f.map, f.layers, guarded);
+  const TerrainCostModel flat_sr(f.map, f.layers, srParams(Aggregation::kMax));
+  EXPECT_TRUE(flat_guarded.stateAt(28 * 0.05 + 0.01, 1.0).collision);  // clearance 0.10 m
+  EXPECT_FALSE(flat_sr.stateAt(28 * 0.05 + 0.01, 1.0).collision);
+  EXPECT_FALSE(flat_guarded.stateAt(20 * 0.05 + 0.01, 1.0).collision);  // clearance 0.50 m
   const TerrainCostModel st(f.map, f.layers, stParams(Aggregation::kMax));
   // Clearance |ix - 30| * 0.05 against the footprint radius 0.3 (inflation radius 0.75).
   EXPECT_TRUE(st.stateAt(25 * 0.05 + 0.01, 1.0).collision);   // 0.25 m
