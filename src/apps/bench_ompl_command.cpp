@@ -58,7 +58,7 @@ struct BenchOmplOptions {
   std::vector<std::string> planners;
   std::string objective = "terrain";
   int queries = 5;
-  int runs = 7;
+  int runs = 3;  // about 0.6 min per query here (13 sampling planners at 1 s)
   double time_limit_s = 1.0;
   std::uint32_t seed = 1;
 };
