@@ -71,14 +71,6 @@ struct RunRow {
   double time_s = 0, first_time_s = 0, length_m = 0, cost = 0, clearance_m = 0, slope_rad = 0;
 };
 
-CLI::App* benchGroup(CLI::App& app) {
-  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
-    if (sub->get_name() == "bench") return sub;
-  CLI::App* bench = app.add_subcommand("bench", "Experiment and benchmark programs");
-  bench->require_subcommand(1);
-  return bench;
-}
-
 std::string sourceDirDefault() {
   const char* env = std::getenv("TERRANAV_SOURCE_DIR");
   return env && *env ? env : ".";
@@ -194,7 +186,8 @@ void runGroup(const TerrainPlanningContext& ctx, const std::string& map_name, in
     rows << tsvLine(r) << "\n";
   });
   ompl::tools::Benchmark::Request req(o.time_limit_s, 4096.0, static_cast<unsigned>(runs), 0.05,
-                                      false, true, false);
+                                      /*displayProgress=*/false, /*saveConsoleOutput=*/false,
+                                      /*simplify=*/false);
   bench.benchmark(req);
   writeFileAtomically(o.output_dir + "/logs/" + experiment + ".log", benchmarkLogText(bench));
 }

@@ -17,15 +17,6 @@ namespace terranav::apps {
 
 namespace {
 
-/// The `bench` group, created by the first command that needs it.
-CLI::App* benchGroup(CLI::App& app) {
-  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
-    if (sub->get_name() == "bench") return sub;
-  CLI::App* bench = app.add_subcommand("bench", "Experiment and benchmark programs");
-  bench->require_subcommand(1);
-  return bench;
-}
-
 std::string joined(const std::vector<std::string>& items) {
   std::string out;
   for (const auto& s : items) out += (out.empty() ? "" : ",") + s;

@@ -111,4 +111,12 @@ void ProgressPrinter::update(long done) {
   out_.unsetf(std::ios::floatfield);
 }
 
+CLI::App* benchGroup(CLI::App& app) {
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    if (sub->get_name() == "bench") return sub;
+  CLI::App* bench = app.add_subcommand("bench", "Experiment and benchmark programs");
+  bench->require_subcommand(1);
+  return bench;
+}
+
 }  // namespace terranav::apps

@@ -36,6 +36,9 @@ void printError(const std::string& message);
 /// Parses and runs the app with the error policy above; returns the process exit code.
 int runApp(CLI::App& app, int argc, char** argv);
 
+/// The `bench` group of subcommands, created by the first command that needs it.
+CLI::App* benchGroup(CLI::App& app);
+
 /// Prints "<label>: k/n" on a stream each time another tenth of the work is done (and at the
 /// end), for long loops such as benchmark trials.
 class ProgressPrinter {

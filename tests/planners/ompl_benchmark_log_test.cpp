@@ -41,7 +41,8 @@ TEST(OmplBenchmarkLog, LoadsWithOmplBenchmarkStatistics) {
       [](const ompl::base::PlannerPtr&, ompl::tools::Benchmark::RunProperties& run) {
         run["path cost REAL"] = "1.5";
       });
-  ompl::tools::Benchmark::Request req(0.5, 1024.0, 2, 0.05, false, true, false);
+  ompl::tools::Benchmark::Request req(0.5, 1024.0, 2, 0.05, false, /*saveConsoleOutput=*/false,
+                                      false);
   bench.benchmark(req);
   const std::string text = benchmarkLogText(bench);
   ASSERT_EQ(text.rfind("OMPL version 1.5.2\n", 0), 0u) << text.substr(0, 40);

@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include "terranav/planners/global/global_planner.hpp"
 #include "terranav/planners/global/ompl_adapter.hpp"
@@ -59,6 +60,10 @@ class PlannerContract : public ::testing::TestWithParam<std::string> {
  protected:
   static void SetUpTestSuite() {
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    // OMPL draws its seed lazily on first use; fixing it here, before any fork, makes the forked
+    // children of RepeatableWithAFixedSeed start from one state even when this test runs alone
+    // (ignored, with the state already drawn, when an earlier test in the process used OMPL).
+    ompl::RNG::setSeed(1);
     open_ = makeContext(false, false).release();
     blocked_ = makeContext(true, false).release();
     patch_ = makeContext(false, true).release();
@@ -165,7 +170,9 @@ TEST_P(PlannerContract, RepeatableWithAFixedSeed) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllRegistered, PlannerContract, ::testing::ValuesIn(plannerNames()),
-                         [](const auto& info) { return info.param; });
+                         [](const ::testing::TestParamInfo<std::string>& param_info) {
+                           return param_info.param;
+                         });
 
 }  // namespace
 }  // namespace terranav
