@@ -431,20 +431,20 @@ Table1Summary runTable1(const Table1Options& options, std::ostream& progress) {
   std::vector<std::optional<TaskRecord>> records(jobs.size());
   Table1Summary summary;
   summary.runs = static_cast<int>(jobs.size());
-  std::vector<std::size_t> todo;
+  std::vector<std::size_t> pending;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     if (options.resume) records[i] = deserialize(jobs[i].file);
     if (records[i])
       ++summary.resumed;
     else
-      todo.push_back(i);
+      pending.push_back(i);
   }
   const int threads = std::max(
       1, std::min<int>(options.threads > 0 ? options.threads
                                            : static_cast<int>(std::thread::hardware_concurrency()),
-                       static_cast<int>(std::max<std::size_t>(1, todo.size()))));
+                       static_cast<int>(std::max<std::size_t>(1, pending.size()))));
   progress << "table1: " << jobs.size() << " runs (" << summary.resumed << " resumed, "
-           << todo.size() << " to do) on " << threads << " thread(s)\n"
+           << pending.size() << " to do) on " << threads << " thread(s)\n"
            << std::flush;
 
   std::atomic<std::size_t> next{0};
@@ -455,8 +455,8 @@ Table1Summary runTable1(const Table1Options& options, std::ostream& progress) {
   const auto worker = [&] {
     for (;;) {
       const std::size_t n = next.fetch_add(1);
-      if (n >= todo.size()) return;
-      const Job& job = jobs[todo[n]];
+      if (n >= pending.size()) return;
+      const Job& job = jobs[pending[n]];
       TaskRecord r;
       try {
         MppiParams params = job.pair->preset.mppi;
@@ -487,12 +487,12 @@ Table1Summary runTable1(const Table1Options& options, std::ostream& progress) {
         continue;
       }
       std::lock_guard<std::mutex> lock(mutex);
-      records[todo[n]] = std::move(r);
+      records[pending[n]] = std::move(r);
       ++done;
-      if (done == todo.size() || done % std::max<std::size_t>(1, todo.size() / 20) == 0) {
+      if (done == pending.size() || done % std::max<std::size_t>(1, pending.size() / 20) == 0) {
         const double s =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        progress << "table1: " << done << "/" << todo.size() << " done, " << fmt(s, 1) << " s\n"
+        progress << "table1: " << done << "/" << pending.size() << " done, " << fmt(s, 1) << " s\n"
                  << std::flush;
       }
     }
