@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "temp_folder_test.hpp"
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -25,27 +27,7 @@ namespace fs = std::filesystem;
 
 const float kNaN = std::numeric_limits<float>::quiet_NaN();
 
-// A fresh folder per test, removed afterwards.
-class MapIoTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("terranav_map_io_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
-  }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
-  fs::path dir_;
-};
+using MapIoTest = TempFolderTest;
 
 std::string authorsDataDir() {
   const char* env = std::getenv("TERRANAV_AUTHORS_DATA");

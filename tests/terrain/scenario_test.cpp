@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "temp_folder_test.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -66,26 +68,7 @@ bool sameTasks(const std::vector<NavTask>& a, const std::vector<NavTask>& b) {
   return true;
 }
 
-class ScenarioTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("terranav_scenario_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path p = dir_ / name;
-    fs::create_directories(p.parent_path());
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
-  }
-
-  fs::path dir_;
-};
+using ScenarioTest = TempFolderTest;
 
 // A 4 x 2 m flat map at 0.1 m with the given primitives (YAML flow list items).
 std::string flatScenario(const std::string& primitives, const std::string& extra = "") {
