@@ -13,6 +13,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "benchmark_maps.hpp"
+
 #include "terranav/core/random.hpp"
 #include "terranav/planners/global/grid_planner.hpp"
 #include "terranav/planners/global/terrain_planning.hpp"
@@ -40,22 +42,11 @@ void addAuthorsQueries(Workload& w, const std::vector<NavTask>& tasks) {
       w.queries.push_back({tasks[i].start.position(), tasks[i].goal.position()});
 }
 
-// Rolling 1024 x 1024 map at 5 cm (slopes mostly under the 0.2 rad limit) with 5 mm noise and
+// Rolling 1024 x 1024 map at 5 cm (slopes mostly under the 0.2 rad limit) with 2 mm noise and
 // 80 random 0.3 m high blocks of 0.5 to 1.5 m.
 ElevationMap hillyMap(int size) {
-  GridGeometry g;
-  g.resolution = 0.05;
-  g.size_x = size;
-  g.size_y = size;
-  ElevationMap map(g);
   RandomEngine rng(42);
-  for (int iy = 0; iy < size; ++iy)
-    for (int ix = 0; ix < size; ++ix) {
-      const Eigen::Vector2d p = g.cellCenter({ix, iy});
-      map.at(ix, iy) =
-          static_cast<float>(0.12 * std::sin(0.9 * p.x()) * std::cos(0.6 * p.y()) +
-                             0.01 * std::sin(3.1 * p.x() + 2.3 * p.y()) + 0.002 * rng.uniform());
-    }
+  ElevationMap map = wavyBenchmarkMap(size, WavyMapAmplitudes{0.12, 0.01, 0.002}, rng);
   for (int b = 0; b < 80; ++b) {
     const int w = 10 + static_cast<int>(rng.uniform() * 20),
               h = 10 + static_cast<int>(rng.uniform() * 20);

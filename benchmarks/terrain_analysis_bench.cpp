@@ -13,6 +13,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "benchmark_maps.hpp"
+
 #include "terranav/core/random.hpp"
 #include "terranav/terrain/terrain_analysis.hpp"
 
@@ -21,20 +23,8 @@ namespace {
 
 // Hills, ridges and 5 mm noise: every cell known, slopes between flat and untraversable.
 ElevationMap benchmarkMap(int size) {
-  GridGeometry g;
-  g.resolution = 0.05;
-  g.size_x = size;
-  g.size_y = size;
-  ElevationMap map(g);
   RandomEngine rng(42);
-  for (int iy = 0; iy < size; ++iy)
-    for (int ix = 0; ix < size; ++ix) {
-      const Eigen::Vector2d p = g.cellCenter({ix, iy});
-      map.at(ix, iy) =
-          static_cast<float>(0.25 * std::sin(0.9 * p.x()) * std::cos(0.6 * p.y()) +
-                             0.03 * std::sin(3.1 * p.x() + 2.3 * p.y()) + 0.005 * rng.uniform());
-    }
-  return map;
+  return wavyBenchmarkMap(size, WavyMapAmplitudes{}, rng);
 }
 
 TerrainAnalysisParams benchmarkParams() {
