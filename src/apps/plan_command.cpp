@@ -98,6 +98,16 @@ void runPlan(const PlanCommandOptions& o) {
   if (!scenario.robot_file.empty()) setup.robot = loadRobotParams(scenario.robot_file);
   const TerrainPlanningContext context(scenario.map, setup);
   const PlanResult r = planPath(context, request);
+  // An unusable start or goal is bad input for the command (exit 2), not a planning outcome.
+  if (r.status == PlanStatus::kInvalidStart || r.status == PlanStatus::kInvalidGoal) {
+    const bool start = r.status == PlanStatus::kInvalidStart;
+    const Pose2& pose = start ? request.start : request.goal;
+    throwInputError(o.input, o.task_id >= 0 ? "--task" : (start ? "--start" : "--goal"),
+                    std::string(start ? "start" : "goal") +
+                        " is off the map or not a valid pose for the robot (footprint unknown, "
+                        "untraversable or too steep)",
+                    toText(pose.x) + "," + toText(pose.y));
+  }
 
   std::cout << std::fixed << std::setprecision(4) << displayName(scenario, o.input) << " "
             << r.planner << ": status " << toString(r.status);

@@ -24,6 +24,7 @@ set(_cases
   error_unknown_option
   error_scenario_unknown_key
   error_bad_path_csv
+  plan
   authors_map_1)
 foreach(_case ${_cases})
   add_test(NAME apps.cli.${_case}

@@ -265,6 +265,33 @@ elseif(CASE STREQUAL "error_bad_path_csv")
   run(2 render "${MAP}" -o x.png --path noheader.csv)
   expect_one_error_line("noheader.csv" "header")
 
+elseif(CASE STREQUAL "plan")
+  # 4 x 3 m flat ground at 5 cm with a 0.5 m block across the straight line.
+  file(WRITE "${WORK_DIR}/block.yaml" "terrain:
+  size: [4.0, 3.0]
+  origin: [0.0, 0.0]
+  resolution: 0.05
+  primitives:
+    - {type: box, min: [1.8, 0.8], max: [2.2, 2.2], top: 0.5}
+")
+  run(0 plan block.yaml --planner thetastar --start 0.5,1.5 --goal 3.5,1.5 -o path.csv
+      --png path.png)
+  if(NOT RUN_OUT MATCHES "status solved" OR NOT RUN_OUT MATCHES "re-check valid")
+    message(FATAL_ERROR "plan did not report a valid solved path:\n${RUN_OUT}")
+  endif()
+  file(STRINGS "${WORK_DIR}/path.csv" rows)
+  list(LENGTH rows n)
+  if(n LESS 4)  # header, start, at least one turn around the block, goal
+    message(FATAL_ERROR "path.csv has ${n} lines; a detour needs at least 4")
+  endif()
+  expect_png("${WORK_DIR}/path.png" 5000)
+  run(2 plan block.yaml --start 9.0,1.5 --goal 3.5,1.5)
+  expect_one_error_line("block.yaml" "--start" "9,1.5")
+  run(2 plan block.yaml --start 0.5,1.5 --goal 2.0,1.5)
+  expect_one_error_line("block.yaml" "--goal" "2,1.5")
+  run(2 plan block.yaml --planner nosuchplanner --start 0.5,1.5 --goal 3.5,1.5)
+  expect_one_error_line("nosuchplanner")
+
 elseif(CASE STREQUAL "authors_map_1")
   if("$ENV{TERRANAV_AUTHORS_DATA}" STREQUAL "")
     message("TERRANAV_TEST_SKIPPED: TERRANAV_AUTHORS_DATA is empty (the authors' data is not here)")
