@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "temp_folder_test.hpp"
+#include "test_support.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -28,24 +28,6 @@ namespace fs = std::filesystem;
 const float kNaN = std::numeric_limits<float>::quiet_NaN();
 
 using MapIoTest = TempFolderTest;
-
-std::string authorsDataDir() {
-  const char* env = std::getenv("TERRANAV_AUTHORS_DATA");
-  return env ? env : "";
-}
-
-// Expects an InputError whose message contains every fragment.
-template <typename F>
-void expectInputError(F&& f, std::initializer_list<std::string> fragments) {
-  try {
-    f();
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    for (const auto& fragment : fragments)
-      EXPECT_NE(what.find(fragment), std::string::npos) << "'" << fragment << "' not in: " << what;
-  }
-}
 
 // 3 rows x 2 columns, resolution 0.5, cell (r, c) = 10 r + c: every cell distinct.
 std::string asymmetricAuthorsXml() {

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "temp_folder_test.hpp"
+#include "test_support.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -28,22 +28,7 @@ namespace fs = std::filesystem;
 
 std::string scenarioDir() { return std::string(TERRANAV_SOURCE_DIR) + "/scenarios"; }
 
-ScenarioContext authorsContext() {
-  const char* env = std::getenv("TERRANAV_AUTHORS_DATA");
-  return ScenarioContext{env ? env : ""};
-}
-
-template <typename F>
-void expectInputError(F&& f, std::initializer_list<std::string> fragments) {
-  try {
-    f();
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    for (const auto& fragment : fragments)
-      EXPECT_NE(what.find(fragment), std::string::npos) << "'" << fragment << "' not in: " << what;
-  }
-}
+ScenarioContext authorsContext() { return ScenarioContext{authorsDataDir()}; }
 
 bool sameMap(const ElevationMap& a, const ElevationMap& b) {
   if (a.sizeX() != b.sizeX() || a.sizeY() != b.sizeY()) return false;

@@ -1,12 +1,17 @@
 #pragma once
-// Test fixture with a fresh folder per test (removed afterwards) for files a test writes.
+// Shared by the terrain tests: a fixture with a fresh folder per test (removed afterwards),
+// the authors' data folder from the environment, and an InputError expectation.
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <unistd.h>
+
+#include "terranav/core/error.hpp"
 
 namespace terranav {
 
@@ -34,5 +39,24 @@ class TempFolderTest : public ::testing::Test {
 
   std::filesystem::path dir_;
 };
+
+/// $TERRANAV_AUTHORS_DATA, or "" when unset (tests that need it skip with a message).
+inline std::string authorsDataDir() {
+  const char* env = std::getenv("TERRANAV_AUTHORS_DATA");
+  return env ? env : "";
+}
+
+/// Expects f() to throw InputError whose message contains every fragment.
+template <typename F>
+void expectInputError(F&& f, std::initializer_list<std::string> fragments) {
+  try {
+    f();
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    for (const auto& fragment : fragments)
+      EXPECT_NE(what.find(fragment), std::string::npos) << "'" << fragment << "' not in: " << what;
+  }
+}
 
 }  // namespace terranav
