@@ -17,6 +17,7 @@
 #include "terranav/costs/trajectory_cost.hpp"
 #include "terranav/planners/local/mppi.hpp"
 #include "terranav/terrain/terrain_analysis.hpp"
+#include "terranav/terrain/terrain_builder.hpp"
 
 namespace terranav {
 namespace {
@@ -27,12 +28,8 @@ ElevationMap coneMap() {
   g.origin = {-5.0, -5.0};
   g.resolution = 0.05;
   g.size_x = g.size_y = 200;
-  ElevationMap map(g, Eigen::MatrixXf::Zero(200, 200));
-  for (int ix = 0; ix < 200; ++ix)
-    for (int iy = 0; iy < 200; ++iy) {
-      const double r = g.cellCenter({ix, iy}).norm();
-      map.at(ix, iy) = static_cast<float>(2.5 * std::clamp((3.5 - r) / 2.0, 0.0, 1.0));
-    }
+  ElevationMap map = makeFlatMap(g, 0.0);
+  drawCone(map, Eigen::Vector2d::Zero(), 7.0, 3.0, 2.5, HeightCombine::kMax);
   return map;
 }
 
