@@ -1,6 +1,7 @@
 // Grid A*, Theta* and Lazy Theta*: exact line of sight on crafted corner cases, MovingAI optimal
 // lengths, any-angle lengths against a closed-form shortest path, and the status values.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -81,8 +82,6 @@ TEST(GridLineOfSight, CrossedCellsAndCostIntegral) {
 TEST(GridLineOfSight, AgreesWithDenseSamplingOnRandomSegments) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0.0, 30.0);
-  GridGeometry geo = unitGeometry(30, 30);
-  geo.resolution = 1.0;
   CostGrid grid = openGrid(30, 30);
   std::bernoulli_distribution blocked(0.08);
   std::uniform_real_distribution<double> c(1.0, 4.0);
@@ -106,11 +105,56 @@ TEST(GridLineOfSight, AgreesWithDenseSamplingOnRandomSegments) {
     }
     const SegmentTrace t = traceSegment(grid, a, b);
     EXPECT_EQ(t.free, dense_free) << "segment " << a.transpose() << " -> " << b.transpose();
-    if (t.free && dense_free) EXPECT_NEAR(t.cost, dense_cost, 1e-3 * len);
+    if (t.free && dense_free) {
+      EXPECT_NEAR(t.cost, dense_cost, 1e-3 * len);
+    }
     (dense_free ? free_count : blocked_count)++;
   }
   EXPECT_GT(free_count, 20);
   EXPECT_GT(blocked_count, 20);
+}
+
+TEST(GridLineOfSight, CentreToCentreTraceAgreesWithTraceSegment) {
+  std::mt19937 rng(11);
+  GridGeometry geo = unitGeometry(40, 30);
+  geo.resolution = 0.05;
+  geo.origin = {-1.0, 2.0};
+  CostGrid grid = uniformCostGrid(geo, MaskLayer::Ones(40, 30));
+  std::bernoulli_distribution blocked(0.05);
+  std::uniform_real_distribution<double> c(1.0, 3.0);
+  for (int iy = 0; iy < 30; ++iy)
+    for (int ix = 0; ix < 40; ++ix) {
+      grid.free(ix, iy) = blocked(rng) ? 0 : 1;
+      grid.cost_per_m(ix, iy) = static_cast<float>(c(rng));
+    }
+  const PaddedCostField field(grid);
+  std::uniform_int_distribution<int> ux(0, 39), uy(0, 29), small(-4, 4);
+  int free_count = 0, blocked_count = 0, positive = 0, pruned = 0;
+  for (int k = 0; k < 4000; ++k) {
+    const int ax = ux(rng), ay = uy(rng);
+    // Half the pairs short (many exact vertex crossings: 1:1, 1:3, 2:2 ...), half anywhere.
+    int bx = k % 2 ? ux(rng) : std::clamp(ax + small(rng), 0, 39);
+    int by = k % 2 ? uy(rng) : std::clamp(ay + small(rng), 0, 29);
+    const SegmentTrace t = traceSegment(grid, geo.cellCenter({ax, ay}), geo.cellCenter({bx, by}));
+    const double cost = field.centerSegmentCost(ax, ay, bx, by);
+    ASSERT_EQ(t.free, std::isfinite(cost))
+        << "(" << ax << "," << ay << ") -> (" << bx << "," << by << ")";
+    if (!t.free) {
+      ++blocked_count;
+      continue;
+    }
+    ++free_count;
+    EXPECT_NEAR(cost, t.cost, 1e-9 * (1.0 + t.cost));
+    // A budget below the cost gives up; a budget at or above it does not.
+    EXPECT_EQ(field.centerSegmentCost(ax, ay, bx, by, t.cost * (1.0 + 1e-9)), cost);
+    if (t.cost > 0.0) {
+      ++positive;
+      if (!std::isfinite(field.centerSegmentCost(ax, ay, bx, by, 0.9 * t.cost))) ++pruned;
+    }
+  }
+  EXPECT_GT(free_count, 500);
+  EXPECT_GT(blocked_count, 500);
+  EXPECT_EQ(pruned, positive) << "every budget below the cost must give up";
 }
 
 TEST(GridPlanner, AStarMatchesMovingAiOptimalLengths) {

@@ -14,9 +14,11 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <ompl/base/ScopedState.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "terranav/planners/global/cost_grid.hpp"
 #include "terranav/planners/global/global_planner.hpp"
 #include "terranav/planners/global/ompl_adapter.hpp"
 
@@ -167,6 +169,26 @@ TEST_P(PlannerContract, RepeatableWithAFixedSeed) {
     EXPECT_EQ(a, b);
   }
   EXPECT_EQ(a.rfind("solved", 0), 0u) << a;
+}
+
+// On flat terrain (c_min per metre everywhere) the terrain objective's motion cost must be
+// exactly its heuristic: AIT* (OMPL 1.5.2, asserts on) aborted when two edges of equal true
+// cost differed by rounding.
+TEST(TerrainCostObjective, MotionCostIsExactlyTheHeuristicOnFlatTerrain) {
+  const auto ctx = makeContext(false, false);
+  const auto si = makeSpaceInformation(*ctx);
+  const auto objective = makeObjective(si, *ctx, ObjectiveKind::kTerrain);
+  ompl::base::ScopedState<> a(si), b(si);
+  int differing_traces = 0;
+  for (int k = 0; k < 2000; ++k) {
+    a.random();
+    b.random();
+    const double cost = objective->motionCost(a.get(), b.get()).value();
+    EXPECT_EQ(cost, objective->motionCostHeuristic(a.get(), b.get()).value());
+    const Eigen::Vector2d pa(a[0], a[1]), pb(b[0], b[1]);
+    if (traceSegment(ctx->evalGrid(), pa, pb).cost != (pa - pb).norm()) ++differing_traces;
+  }
+  EXPECT_GT(differing_traces, 0) << "the traced integral and the length differ by rounding";
 }
 
 INSTANTIATE_TEST_SUITE_P(AllRegistered, PlannerContract, ::testing::ValuesIn(plannerNames()),

@@ -1,6 +1,8 @@
 #include "terranav/planners/global/cost_grid.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 #include "terranav/core/error.hpp"
@@ -79,6 +81,61 @@ double polylineCost(const CostGrid& grid, const std::vector<Eigen::Vector2d>& po
     cost += s.cost;
   }
   return cost;
+}
+
+PaddedCostField::PaddedCostField(const CostGrid& grid)
+    : stride_(grid.geometry.size_x + 2),
+      resolution_(grid.geometry.resolution),
+      c_lower_(grid.c_min * (1.0 - 1e-6)) {
+  cost_.assign(static_cast<std::size_t>(stride_) * (grid.geometry.size_y + 2),
+               std::numeric_limits<float>::infinity());
+  for (int iy = 0; iy < grid.geometry.size_y; ++iy)
+    for (int ix = 0; ix < grid.geometry.size_x; ++ix)
+      if (grid.free(ix, iy))
+        cost_[static_cast<std::size_t>(index(ix, iy))] = grid.cost_per_m(ix, iy);
+}
+
+double PaddedCostField::centerSegmentCost(int ax, int ay, int bx, int by, double budget) const {
+  const int dx = bx - ax, dy = by - ay;
+  const std::int64_t adx = std::abs(dx), ady = std::abs(dy);
+  std::int32_t cell = index(ax, ay);
+  if (!free(cell)) return kInf;
+  if (adx == 0 && ady == 0) return 0.0;
+  // Parametrise the segment by T in [0, D], D = 2 ux uy: the k-th vertical grid line is
+  // crossed at T = (2k + 1) uy and the k-th horizontal one at (2k + 1) ux, all integers.
+  const std::int64_t ux = std::max<std::int64_t>(adx, 1), uy = std::max<std::int64_t>(ady, 1);
+  const std::int64_t end = 2 * ux * uy;
+  constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
+  std::int64_t tx = adx ? uy : kNever, ty = ady ? ux : kNever;
+  const std::int32_t step_x = dx > 0 ? 1 : -1, step_y = dy > 0 ? stride_ : -stride_;
+  const double per_t = resolution_ * std::sqrt(static_cast<double>(adx * adx + ady * ady)) /
+                       static_cast<double>(end);
+  const double budget_t = budget / per_t;  // the budget in units of cost_per_m * T
+  double sum = 0.0;
+  std::int64_t t = 0;
+  for (;;) {
+    const float c = at(cell);
+    if (!(c < std::numeric_limits<float>::max())) return kInf;
+    const std::int64_t t_next = std::min(std::min(tx, ty), end);
+    sum += static_cast<double>(c) * static_cast<double>(t_next - t);
+    if (t_next == end) break;
+    if (sum + c_lower_ * static_cast<double>(end - t_next) > budget_t) return kInf;
+    t = t_next;
+    if (tx == ty) {
+      // Through a grid vertex: both cells beside it must be free.
+      if (!free(cell + step_x) || !free(cell + step_y)) return kInf;
+      cell += step_x + step_y;
+      tx += 2 * uy;
+      ty += 2 * ux;
+    } else if (tx < ty) {
+      cell += step_x;
+      tx += 2 * uy;
+    } else {
+      cell += step_y;
+      ty += 2 * ux;
+    }
+  }
+  return sum > budget_t ? kInf : sum * per_t;
 }
 
 CostGrid uniformCostGrid(const GridGeometry& geometry, const MaskLayer& free) {

@@ -2,18 +2,27 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace terranav {
 namespace {
 
-// Min-heap on f; among equal f the larger g first (deeper vertices, fewer expansions).
+// Min-heap on the packed key (f, then larger g first: deeper vertices, fewer expansions).
 struct HeapLess {
   template <typename E>
   bool operator()(const E& a, const E& b) const {
-    return a.f > b.f || (a.f == b.f && a.g < b.g);
+    return a.key > b.key;
   }
 };
+
+// Non-negative floats order like their bit patterns, so (f, -g) packs into one integer.
+std::uint64_t heapKey(float f, float g) {
+  std::uint32_t fb, gb;
+  std::memcpy(&fb, &f, sizeof fb);
+  std::memcpy(&gb, &g, sizeof gb);
+  return (static_cast<std::uint64_t>(fb) << 32) | (0xffffffffu - gb);
+}
 
 constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
@@ -71,28 +80,17 @@ const char* toString(GridAlgorithm algorithm) {
   return "?";
 }
 
-GridPlanner::GridPlanner(const CostGrid& grid)
-    : grid_(grid), nx_(grid.geometry.size_x), ny_(grid.geometry.size_y) {
-  const size_t n = static_cast<size_t>(nx_) * ny_;
-  g_.assign(n, 0.0);
-  parent_.assign(n, -1);
-  seen_.assign(n, 0);
-  closed_.assign(n, 0);
+GridPlanner::GridPlanner(const CostGrid& grid) : grid_(grid), field_(grid) {
+  nodes_.assign(field_.size(), Node{});
 }
 
 Eigen::Vector2d GridPlanner::center(std::int32_t cell) const {
-  return grid_.geometry.cellCenter({cell % nx_, cell / nx_});
-}
-
-double GridPlanner::edgeCost(std::int32_t a, std::int32_t b) const {
-  // Between neighbouring centres the traversal splits the segment in halves (traceSegment).
-  const int ax = a % nx_, ay = a / nx_, bx = b % nx_, by = b / nx_;
-  const double len = grid_.geometry.resolution * ((ax != bx && ay != by) ? M_SQRT2 : 1.0);
-  return 0.5 * len * (grid_.cost_per_m(ax, ay) + grid_.cost_per_m(bx, by));
+  return grid_.geometry.cellCenter({cell % field_.stride() - 1, cell / field_.stride() - 1});
 }
 
 void GridPlanner::push(std::int32_t cell, double g, double h) {
-  heap_.push_back({static_cast<float>(g + h), static_cast<float>(g), cell});
+  const float gf = static_cast<float>(g);
+  heap_.push_back({heapKey(static_cast<float>(g + h), gf), gf, cell});
   std::push_heap(heap_.begin(), heap_.end(), HeapLess{});
 }
 
@@ -111,26 +109,48 @@ GridPlanResult GridPlanner::plan(GridAlgorithm algorithm, const Eigen::Vector2d&
     result.status = PlanStatus::kInvalidGoal;
     return result;
   }
-  if (++generation_ == 0) {  // stamp wrap-around: clear once every 2^32 queries
-    std::fill(seen_.begin(), seen_.end(), 0);
-    std::fill(closed_.begin(), closed_.end(), 0);
-    generation_ = 1;
+  generation_ += 2;
+  if (generation_ < 2) {  // stamp wrap-around: clear once every 2^31 queries
+    std::fill(nodes_.begin(), nodes_.end(), Node{});
+    generation_ = 2;
   }
-  const std::uint32_t gen = generation_;
-  const std::int32_t s0 = sc->ix + nx_ * sc->iy, goal_cell = gc->ix + nx_ * gc->iy;
-  const Eigen::Vector2d goal_center = center(goal_cell);
-  const double c_min = grid_.c_min;
-  const auto heuristic = [&](std::int32_t cell) {
-    return c_min * (center(cell) - goal_center).norm();
+  // A node is seen (g and parent set) in this query when its stamp is >= seen_stamp, and
+  // expanded when it equals closed_stamp.
+  const std::uint32_t seen_stamp = generation_, closed_stamp = generation_ + 1;
+  const int stride = field_.stride();
+  const std::int32_t s0 = field_.index(sc->ix, sc->iy), goal_cell = field_.index(gc->ix, gc->iy);
+  const double res = geo.resolution, c_min = grid_.c_min;
+  // Cell coordinates in the padded frame (the offset cancels in differences).
+  const auto distance = [res](int dx, int dy) {
+    return res * std::sqrt(static_cast<double>(dx * dx + dy * dy));
   };
+  const auto heuristic = [&](int x, int y) {
+    return c_min * distance(x - gc->ix - 1, y - gc->iy - 1);
+  };
+  std::int32_t offset[8];
+  double step_len[8];
+  for (int k = 0; k < 8; ++k) {
+    offset[k] = kDx[k] + stride * kDy[k];
+    step_len[k] = res * (k >= 4 ? M_SQRT2 : 1.0);
+  }
   const bool any_angle = algorithm != GridAlgorithm::kAStar;
   const bool lazy = algorithm == GridAlgorithm::kLazyThetaStar;
+  // Diagonal moves need both orthogonal neighbours free (no corner cutting).
+  const auto passable = [&](std::int32_t s, int k) {
+    const std::int32_t n = s + offset[k];
+    if (!field_.free(n)) return false;
+    return k < 4 || (field_.free(s + kDx[k]) && field_.free(s + stride * kDy[k]));
+  };
+  // Between neighbouring centres the segment spends half its length in each cell.
+  const auto edgeCost = [&](std::int32_t a, std::int32_t b, int k) {
+    return 0.5 * step_len[k] * (static_cast<double>(field_.at(a)) + field_.at(b));
+  };
 
   heap_.clear();
-  g_[s0] = 0.0;
-  parent_[s0] = s0;
-  seen_[s0] = gen;
-  push(s0, 0.0, heuristic(s0));
+  nodes_[s0].g = 0.0;
+  nodes_[s0].parent = s0;
+  nodes_[s0].stamp = seen_stamp;
+  push(s0, 0.0, heuristic(s0 % stride, s0 / stride));
   bool found = false;
   long expansions = 0;
   const HeapLess cmp;
@@ -139,31 +159,36 @@ GridPlanResult GridPlanner::plan(GridAlgorithm algorithm, const Eigen::Vector2d&
     const HeapEntry top = heap_.back();
     heap_.pop_back();
     const std::int32_t s = top.cell;
-    if (closed_[s] == gen || top.g != static_cast<float>(g_[s])) continue;  // stale entry
-    const int sx = s % nx_, sy = s / nx_;
-    if (lazy && parent_[s] != s) {
+    if (nodes_[s].stamp == closed_stamp || top.g != static_cast<float>(nodes_[s].g))
+      continue;  // stale entry
+    const int sx = s % stride, sy = s / stride;
+    if (lazy && nodes_[s].parent != s) {
       // Lazy Theta* SetVertex: verify the assumed line of sight from the parent, else take the
       // best path 1 through an expanded neighbour.
-      const SegmentTrace los = traceSegment(grid_, center(parent_[s]), center(s));
-      double best = los.free ? g_[parent_[s]] + los.cost : std::numeric_limits<double>::infinity();
-      std::int32_t best_parent = los.free ? parent_[s] : -1;
+      double best = std::numeric_limits<double>::infinity();
+      std::int32_t best_parent = -1;
       for (int k = 0; k < 8; ++k) {
-        const int x = sx + kDx[k], y = sy + kDy[k];
-        if (!grid_.isFree(x, y)) continue;
-        if (k >= 4 && (!grid_.isFree(x, sy) || !grid_.isFree(sx, y))) continue;
-        const std::int32_t n = x + nx_ * y;
-        if (closed_[n] != gen) continue;
-        const double c = g_[n] + edgeCost(n, s);
+        const std::int32_t n = s - offset[k];  // neighbour in direction k + its opposite
+        if (nodes_[n].stamp != closed_stamp || !passable(n, k)) continue;
+        const double c = nodes_[n].g + edgeCost(n, s, k);
         if (c < best) {
           best = c;
           best_parent = n;
         }
       }
+      const std::int32_t p = nodes_[s].parent;
+      const double direct =
+          nodes_[p].g + field_.centerSegmentCost(p % stride - 1, p / stride - 1, sx - 1, sy - 1,
+                                                 best - nodes_[p].g);
+      if (direct <= best) {
+        best = direct;
+        best_parent = p;
+      }
       if (best_parent < 0) continue;
-      g_[s] = best;
-      parent_[s] = best_parent;
+      nodes_[s].g = best;
+      nodes_[s].parent = best_parent;
     }
-    closed_[s] = gen;
+    nodes_[s].stamp = closed_stamp;
     ++expansions;
     if (s == goal_cell) {
       found = true;
@@ -174,41 +199,40 @@ GridPlanResult GridPlanner::plan(GridAlgorithm algorithm, const Eigen::Vector2d&
       result.expansions = expansions;
       return result;
     }
-    const std::int32_t p = parent_[s];
+    const std::int32_t p = nodes_[s].parent;
+    const int px = p % stride, py = p / stride;
     for (int k = 0; k < 8; ++k) {
+      if (!passable(s, k)) continue;
+      const std::int32_t n = s + offset[k];
+      if (nodes_[n].stamp == closed_stamp) continue;
       const int x = sx + kDx[k], y = sy + kDy[k];
-      if (!grid_.isFree(x, y)) continue;
-      if (k >= 4 && (!grid_.isFree(x, sy) || !grid_.isFree(sx, y))) continue;
-      const std::int32_t n = x + nx_ * y;
-      if (closed_[n] == gen) continue;
-      double cand = g_[s] + edgeCost(s, n);
+      double cand = nodes_[s].g + edgeCost(s, n, k);
       std::int32_t cand_parent = s;
+      const bool seen = nodes_[n].stamp >= seen_stamp;
       if (any_angle && p != s) {
         if (lazy) {
-          const double c2 = g_[p] + c_min * (center(p) - center(n)).norm();
+          const double c2 = nodes_[p].g + c_min * distance(x - px, y - py);
           if (c2 < cand) {
             cand = c2;
             cand_parent = p;
           }
-        } else {
-          // Trace path 2 only when its lower bound g(p) + c_min |p n| can beat both path 1
-          // and the best cost n already has (most traces are skipped this way).
-          const double bound = g_[p] + c_min * (center(p) - center(n)).norm();
-          const double best_known = seen_[n] == gen ? std::min(cand, g_[n]) : cand;
-          if (bound < best_known) {
-            const SegmentTrace los = traceSegment(grid_, center(p), center(n));
-            if (los.free && g_[p] + los.cost < cand) {
-              cand = g_[p] + los.cost;
-              cand_parent = p;
-            }
+        } else if (!(seen && nodes_[n].parent == p)) {
+          // Path 2 only matters when it beats both path 1 and the cost n already has (if n
+          // already hangs on p, its cost is path 2's); the trace stops once it cannot.
+          const double best_known = seen ? std::min(cand, nodes_[n].g) : cand;
+          const double direct = nodes_[p].g + field_.centerSegmentCost(px - 1, py - 1, x - 1, y - 1,
+                                                                       best_known - nodes_[p].g);
+          if (direct < cand) {
+            cand = direct;
+            cand_parent = p;
           }
         }
       }
-      if (seen_[n] != gen || cand < g_[n]) {
-        seen_[n] = gen;
-        g_[n] = cand;
-        parent_[n] = cand_parent;
-        push(n, cand, heuristic(n));
+      if (!seen || cand < nodes_[n].g) {
+        nodes_[n].stamp = seen_stamp;
+        nodes_[n].g = cand;
+        nodes_[n].parent = cand_parent;
+        push(n, cand, heuristic(x, y));
       }
     }
   }
@@ -219,7 +243,7 @@ GridPlanResult GridPlanner::plan(GridAlgorithm algorithm, const Eigen::Vector2d&
   }
 
   std::vector<std::int32_t> cells;
-  for (std::int32_t c = goal_cell;; c = parent_[c]) {
+  for (std::int32_t c = goal_cell;; c = nodes_[c].parent) {
     cells.push_back(c);
     if (c == s0) break;
   }

@@ -152,8 +152,11 @@ ob::Cost TerrainCostObjective::motionCost(const ob::State* s1, const ob::State* 
   // Validity is the motion validator's job: a blocked segment gets a finite upper estimate
   // (lazy planners such as LazyPRM* weigh edges before checking them).
   if (!t.free) return ob::Cost(c_max_ * (a - b).norm());
-  // Never below the heuristic, also not by rounding (AIT*'s searches assert consistency).
-  return ob::Cost(std::max(t.cost, context_.evalGrid().c_min * (a - b).norm()));
+  // Never below the heuristic, and exactly the heuristic where the terrain costs c_min per
+  // metre: AIT* asserts that its forward search never improves an expanded vertex, which a
+  // rounding difference between two equal-cost edges was enough to break.
+  const double bound = context_.evalGrid().c_min * (a - b).norm();
+  return ob::Cost(t.cost <= bound * (1.0 + 1e-9) ? bound : t.cost);
 }
 
 ob::Cost TerrainCostObjective::motionCostHeuristic(const ob::State* s1, const ob::State* s2) const {
@@ -162,7 +165,7 @@ ob::Cost TerrainCostObjective::motionCostHeuristic(const ob::State* s1, const ob
 
 ob::InformedSamplerPtr TerrainCostObjective::allocInformedStateSampler(
     const ob::ProblemDefinitionPtr& problem, unsigned int max_calls) const {
-  if (context_.evalGrid().c_min == 1.0)
+  if (context_.evalGrid().c_min >= 1.0)
     return std::make_shared<ob::PathLengthDirectInfSampler>(problem, max_calls);
   return ob::OptimizationObjective::allocInformedStateSampler(problem, max_calls);
 }

@@ -8,6 +8,10 @@
 // the two cells beside it: it is blocked if either is (no corner cutting, as in MovingAI's
 // octile benchmarks).
 
+#include <cstdint>
+#include <limits>
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "terranav/core/grid_geometry.hpp"
@@ -44,12 +48,43 @@ SegmentTrace traceSegment(const CostGrid& grid, const Eigen::Vector2d& a, const 
 /// Cost of a polyline (sum of traceSegment costs); +inf if any segment is blocked.
 double polylineCost(const CostGrid& grid, const std::vector<Eigen::Vector2d>& points);
 
+/// A CostGrid's cost layer in one flat array padded by a blocked ring (+inf = blocked), so the
+/// grid searches read one float per cell with no bounds checks, plus line of sight and cost
+/// between two cell centres in exact integer arithmetic (ties at grid vertices are exact).
+class PaddedCostField {
+ public:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+
+  /// Copies the grid's layers (the grid may change or go away afterwards).
+  explicit PaddedCostField(const CostGrid& grid);
+
+  int stride() const { return stride_; }
+  /// Flat index of cell (ix, iy); -1 <= ix <= size_x and -1 <= iy <= size_y are valid.
+  std::int32_t index(int ix, int iy) const { return (ix + 1) + stride_ * (iy + 1); }
+  /// Cost per metre of a cell by flat index, +inf when blocked or outside the grid.
+  float at(std::int32_t index) const { return cost_[static_cast<std::size_t>(index)]; }
+  bool free(std::int32_t index) const { return at(index) < std::numeric_limits<float>::max(); }
+  std::size_t size() const { return cost_.size(); }
+
+  /// Cost of the segment between the centres of cells a and b (the same value as traceSegment
+  /// between the two centres), or +inf when it is blocked or certainly costs more than budget
+  /// (c_min per metre for the untraced rest): searches pass the cost they must beat.
+  double centerSegmentCost(int ax, int ay, int bx, int by, double budget = kInf) const;
+
+ private:
+  std::vector<float> cost_;
+  int stride_ = 0;
+  double resolution_ = 1.0;
+  double c_lower_ = 1.0;  ///< c_min less the tolerance CostGrid::validate allows
+};
+
 /// Uniform cost 1 per metre over a free mask (binary maps such as MovingAI's).
 CostGrid uniformCostGrid(const GridGeometry& geometry, const MaskLayer& free);
 
 /// Terrain grid: free = valid at every heading (validity.allYawsMask()) and not a collision of
 /// the cost model; cost_per_m = 1 + the model's per-state terrain cost at the cell centre;
-/// c_min = TerrainCostModel::minCostPerMetre().
+/// c_min = the least cost_per_m over free cells (at least TerrainCostModel::minCostPerMetre()):
+/// the tightest constant that keeps c_min * distance admissible.
 CostGrid terrainCostGrid(const PoseValidity& validity, const TerrainCostModel& costs);
 
 }  // namespace terranav

@@ -52,21 +52,25 @@ class GridPlanner {
 
  private:
   struct HeapEntry {
-    float f;
+    std::uint64_t key;  ///< f and g packed (grid_planner.cpp)
     float g;
-    std::int32_t cell;
+    std::int32_t cell;  ///< flat index into field_
   };
 
-  double edgeCost(std::int32_t a, std::int32_t b) const;
   Eigen::Vector2d center(std::int32_t cell) const;
   void push(std::int32_t cell, double g, double h);
 
   const CostGrid& grid_;
-  int nx_ = 0, ny_ = 0;
-  std::vector<double> g_;
-  std::vector<std::int32_t> parent_;
-  std::vector<std::uint32_t> seen_;    ///< generation stamp: g_ and parent_ are set
-  std::vector<std::uint32_t> closed_;  ///< generation stamp: expanded
+  PaddedCostField field_;
+  /// Search state of one cell, packed so that a visit touches one cache line.
+  struct Node {
+    double g = 0.0;
+    std::int32_t parent = -1;
+    std::uint32_t stamp = 0;  ///< query generation: seen, or expanded (grid_planner.cpp)
+  };
+
+  // Per flat index of field_ (the padded ring is never entered).
+  std::vector<Node> nodes_;
   std::uint32_t generation_ = 0;
   std::vector<HeapEntry> heap_;
 };

@@ -70,11 +70,12 @@ class TerrainCostObjective : public ompl::base::OptimizationObjective {
   ompl::base::Cost stateCost(const ompl::base::State* s) const override;
   ompl::base::Cost motionCost(const ompl::base::State* s1,
                               const ompl::base::State* s2) const override;
-  /// c_min * planar distance: a lower bound of motionCost.
+  /// c_min * planar distance: a lower bound of motionCost, and equal to it (not above by
+  /// rounding) where the segment's cost is c_min per metre.
   ompl::base::Cost motionCostHeuristic(const ompl::base::State* s1,
                                        const ompl::base::State* s2) const override;
-  /// Direct sampling of the path-length ellipse: with c_min = 1 every path of terrain cost c is
-  /// at most c long, so the ellipse holds the terrain-informed set. (OMPL's default rejection
+  /// Direct sampling of the path-length ellipse: with c_min >= 1 every path of terrain cost c
+  /// is at most c long, so the ellipse holds the terrain-informed set. (OMPL's default rejection
   /// sampler never returns once the best cost equals the heuristic, e.g. a straight path.)
   ompl::base::InformedSamplerPtr allocInformedStateSampler(
       const ompl::base::ProblemDefinitionPtr& problem, unsigned int max_calls) const override;
