@@ -110,32 +110,27 @@ double PaddedCostField::centerSegmentCost(int ax, int ay, int bx, int by, double
   const std::int32_t step_x = dx > 0 ? 1 : -1, step_y = dy > 0 ? stride_ : -stride_;
   const double per_t = resolution_ * std::sqrt(static_cast<double>(adx * adx + ady * ady)) /
                        static_cast<double>(end);
-  const double budget_t = budget / per_t;  // the budget in units of cost_per_m * T
-  double sum = 0.0;
+  // Accumulate (cost - c_lower) * dT: the budget test is then one comparison per cell against
+  // the budget less the least possible cost of the whole segment.
+  const double limit = budget / per_t - c_lower_ * static_cast<double>(end);
+  double excess = 0.0;
   std::int64_t t = 0;
   for (;;) {
     const float c = at(cell);
     if (!(c < std::numeric_limits<float>::max())) return kInf;
     const std::int64_t t_next = std::min(std::min(tx, ty), end);
-    sum += static_cast<double>(c) * static_cast<double>(t_next - t);
+    excess += (static_cast<double>(c) - c_lower_) * static_cast<double>(t_next - t);
     if (t_next == end) break;
-    if (sum + c_lower_ * static_cast<double>(end - t_next) > budget_t) return kInf;
+    if (excess > limit) return kInf;
     t = t_next;
-    if (tx == ty) {
-      // Through a grid vertex: both cells beside it must be free.
-      if (!free(cell + step_x) || !free(cell + step_y)) return kInf;
-      cell += step_x + step_y;
-      tx += 2 * uy;
-      ty += 2 * ux;
-    } else if (tx < ty) {
-      cell += step_x;
-      tx += 2 * uy;
-    } else {
-      cell += step_y;
-      ty += 2 * ux;
-    }
+    const bool cross_x = tx == t_next, cross_y = ty == t_next;
+    // Through a grid vertex: both cells beside it must be free.
+    if (cross_x && cross_y && (!free(cell + step_x) || !free(cell + step_y))) return kInf;
+    cell += (cross_x ? step_x : 0) + (cross_y ? step_y : 0);
+    tx += cross_x ? 2 * uy : 0;
+    ty += cross_y ? 2 * ux : 0;
   }
-  return sum > budget_t ? kInf : sum * per_t;
+  return excess > limit ? kInf : (excess + c_lower_ * static_cast<double>(end)) * per_t;
 }
 
 CostGrid uniformCostGrid(const GridGeometry& geometry, const MaskLayer& free) {
