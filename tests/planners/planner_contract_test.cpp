@@ -7,11 +7,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
@@ -21,6 +23,9 @@
 #include "terranav/planners/global/cost_grid.hpp"
 #include "terranav/planners/global/global_planner.hpp"
 #include "terranav/planners/global/ompl_adapter.hpp"
+#include "terranav/terrain/map_io.hpp"
+
+#include "../terrain/test_support.hpp"
 
 namespace terranav {
 namespace {
@@ -189,6 +194,34 @@ TEST(TerrainCostObjective, MotionCostIsExactlyTheHeuristicOnFlatTerrain) {
     if (traceSegment(ctx->evalGrid(), pa, pb).cost != (pa - pb).norm()) ++differing_traces;
   }
   EXPECT_GT(differing_traces, 0) << "the traced integral and the length differ by rounding";
+}
+
+// OMPL's T-RRT, run with its transition test on the path-integral terrain cost, cooled until it
+// rejected almost every extension on the authors' map 2 (no solution in 5 s); the registry's
+// T-RRT tests transitions on the rise of the terrain cost per metre instead.
+TEST(TerrainTrrt, SolvesTheAuthorsMap2) {
+  const std::string dir = authorsDataDir();
+  if (dir.empty())
+    GTEST_SKIP() << "TERRANAV_AUTHORS_DATA is not set (the authors' maps are absent)";
+  const TerrainPlanningContext ctx(loadAuthorsXmlMap(dir + "/data/map_2.xml"), PlanningSetup{});
+  const std::vector<NavTask> tasks = loadAuthorsTasks(dir + "/data/tasks_map_2.xml");
+  int tried = 0, solved = 0;
+  for (size_t i = 0; i < tasks.size() && tried < 5; i += 17) {
+    PlanRequest req;
+    req.planner = "trrt";
+    req.start = tasks[i].start;
+    req.goal = tasks[i].goal;
+    req.time_limit_s = 30.0;
+    // A budget of termination checks (one per T-RRT iteration) instead of a clock.
+    auto calls = std::make_shared<long>(0);
+    req.should_stop = [calls] { return ++*calls > 20000; };
+    const PlanResult r = planPath(ctx, req);
+    if (r.status == PlanStatus::kInvalidStart || r.status == PlanStatus::kInvalidGoal) continue;
+    ++tried;
+    if (r.status == PlanStatus::kSolved && r.metrics.valid) ++solved;
+  }
+  ASSERT_EQ(tried, 5);
+  EXPECT_EQ(solved, 5);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllRegistered, PlannerContract, ::testing::ValuesIn(plannerNames()),

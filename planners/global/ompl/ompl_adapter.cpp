@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include <ompl/base/goals/GoalState.h>
+#include <ompl/base/objectives/MechanicalWorkOptimizationObjective.h>
 #include <ompl/base/samplers/informed/PathLengthDirectInfSampler.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -281,6 +282,41 @@ bool isGridPlanner(const std::string& name) {
 
 namespace {
 
+// The per-metre terrain cost of the state's cell as a mechanical-work objective: motions cost
+// only their rise in terrain cost (plus OMPL's tiny length weight).
+class TerrainWorkObjective : public ob::MechanicalWorkOptimizationObjective {
+ public:
+  TerrainWorkObjective(const ob::SpaceInformationPtr& si, const CostGrid& grid)
+      : ob::MechanicalWorkOptimizationObjective(si), grid_(grid) {}
+  ob::Cost stateCost(const ob::State* s) const override {
+    const auto cell = grid_.geometry.cellAt(planar(s));
+    return cell ? ob::Cost(grid_.cost_per_m(cell->ix, cell->iy)) : infiniteCost();
+  }
+
+ private:
+  const CostGrid& grid_;
+};
+
+// OMPL's T-RRT runs its transition test on the objective's motion cost and cools after every
+// accepted motion by exp(cost / (0.1 * state-cost range)): it expects a cost *rise* (mechanical
+// work, zero on level ground), as in the T-RRT paper. Given the terrain path integral (at least
+// the motion's length), it cooled until it rejected nearly every extension on the authors' map
+// 2. This T-RRT keeps the problem's objective for everything else but tests transitions on the
+// rise of the terrain cost per metre.
+class TerrainTrrt : public og::TRRT {
+ public:
+  TerrainTrrt(const ob::SpaceInformationPtr& si, const CostGrid& grid)
+      : og::TRRT(si), grid_(grid) {}
+  void setup() override {
+    og::TRRT::setup();
+    opt_ = std::make_shared<TerrainWorkObjective>(si_, grid_);
+    bestCost_ = worstCost_ = opt_->identityCost();
+  }
+
+ private:
+  const CostGrid& grid_;
+};
+
 ob::PlannerPtr makeUnnamedPlanner(const std::string& name, const ob::SpaceInformationPtr& si,
                                   const TerrainPlanningContext& context, ObjectiveKind objective) {
   if (isGridPlanner(name)) {
@@ -303,7 +339,11 @@ ob::PlannerPtr makeUnnamedPlanner(const std::string& name, const ob::SpaceInform
   if (name == "fmtstar") return std::make_shared<og::FMT>(si);
   if (name == "bfmtstar") return std::make_shared<og::BFMT>(si);
   if (name == "lbtrrt") return std::make_shared<og::LBTRRT>(si);
-  if (name == "trrt") return std::make_shared<og::TRRT>(si);
+  if (name == "trrt") {
+    if (objective == ObjectiveKind::kTerrain)
+      return std::make_shared<TerrainTrrt>(si, context.evalGrid());
+    return std::make_shared<og::TRRT>(si);
+  }
   if (name == "sst") {
     // OMPL's defaults (0.2 / 0.1) are sized for unit spaces; scale them to the map's cells so
     // witnesses near the goal survive pruning.
