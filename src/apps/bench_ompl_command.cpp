@@ -5,6 +5,9 @@
 // --runs times) and writes OMPL .log files; the forks all start from the same OMPL seed state
 // (ompl::RNG::setSeed once in the parent, before any planner exists), so results do not depend
 // on the order of experiments, and a planner crash loses one experiment, not the run.
+// Resume: a finished experiment leaves .runs/<experiment>_<fingerprint>.tsv (its rows, written
+// after its log); a later call with the same fingerprint (planners, runs, time limit, objective,
+// seed, map and its content, query, task, git revision) reuses it instead of running again.
 // Output folder: logs/*.log (OMPL format, loaded by ompl_benchmark_statistics into
 // benchmark.db when the tool is installed), runs.tsv (every run's recomputed metrics),
 // summary_<map>.md (success %, median time, cost, length, relative to Theta*) and one PNG per
@@ -18,13 +21,14 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <ompl/base/goals/GoalState.h>
@@ -38,6 +42,7 @@
 #include "terranav/core/atomic_file.hpp"
 #include "terranav/core/error.hpp"
 #include "terranav/core/run_info.hpp"
+#include "terranav/core/text_hash.hpp"
 #include "terranav/planners/global/global_planner.hpp"
 #include "terranav/planners/global/ompl_adapter.hpp"
 #include "terranav/viz/map_figure.hpp"
@@ -61,6 +66,7 @@ struct BenchOmplOptions {
   int runs = 3;  // about 0.6 min per query here (13 sampling planners at 1 s)
   double time_limit_s = 1.0;
   std::uint32_t seed = 1;
+  bool no_resume = false;
 };
 
 /// One run's metrics, as written to runs.tsv.
@@ -104,23 +110,116 @@ std::string tsvLine(const RunRow& r) {
   return o.str();
 }
 
-RunRow parseTsv(const std::string& line) {
+// One row of tsvLine's format; nullopt unless it has its 12 fields, each readable ("nan" too:
+// an unsolved run has no first solution time).
+std::optional<RunRow> parseTsv(const std::string& line) {
+  std::vector<std::string> f;
   std::istringstream in(line);
+  for (std::string field; std::getline(in, field, '\t');) f.push_back(field);
+  if (f.size() != 12) return std::nullopt;
+  const auto number = [](const std::string& text, double& value) {
+    char* end = nullptr;
+    value = std::strtod(text.c_str(), &end);
+    return !text.empty() && *end == '\0';
+  };
   RunRow r;
-  std::getline(in, r.map, '\t');
-  in >> r.query;
-  in.ignore();
-  std::getline(in, r.planner, '\t');
-  in >> r.run >> r.solved >> r.valid >> r.time_s >> r.first_time_s >> r.length_m >> r.cost >>
-      r.clearance_m >> r.slope_rad;
+  r.map = f[0];
+  r.planner = f[2];
+  double query = 0, run = 0, solved = 0, valid = 0;
+  bool ok = number(f[1], query) && number(f[3], run) && number(f[4], solved) && number(f[5], valid);
+  double* const reals[] = {&r.time_s, &r.first_time_s, &r.length_m,
+                           &r.cost,   &r.clearance_m,  &r.slope_rad};
+  for (int i = 0; i < 6; ++i) ok = ok && number(f[6 + i], *reals[i]);
+  if (!ok) return std::nullopt;
+  r.query = static_cast<int>(query);
+  r.run = static_cast<int>(run);
+  r.solved = solved != 0;
+  r.valid = valid != 0;
   return r;
 }
 
-// Runs one experiment group in the current (forked) process and appends rows to `rows_file`;
-// writes the first path of each planner to paths/<map>_q<k>_<planner>.csv.
-void runGroup(const TerrainPlanningContext& ctx, const std::string& map_name, int query,
-              const NavTask& task, const std::vector<std::string>& planners, int runs,
-              const BenchOmplOptions& o, const std::string& group) {
+/// A scenario loaded for the benchmark, with its planning context and chosen queries.
+struct BenchMap {
+  std::string name;
+  Scenario scenario;
+  std::unique_ptr<TerrainPlanningContext> ctx;
+  std::vector<NavTask> queries;
+  std::string content_key;  ///< map geometry, elevation hash and robot file text
+};
+
+/// One (map, query, planner group) experiment: one forked process, one OMPL log.
+struct Experiment {
+  const BenchMap* map = nullptr;
+  int query = 0;
+  std::string group;  ///< "grid" or "sampling"
+  std::vector<std::string> planners;
+  int runs = 1;
+  std::string name;       ///< <map>_q<query>_<group>, the log's and the experiment's name
+  std::string log_file;   ///< <output>/logs/<name>.log
+  std::string rows_file;  ///< <output>/.runs/<name>_<fingerprint>.tsv
+};
+
+std::string hex8(std::uint64_t h) {
+  std::ostringstream o;
+  o << std::hex << std::setw(8) << std::setfill('0') << (h & 0xffffffffULL);
+  return o.str();
+}
+
+// What a map contributes to the fingerprint besides its name: a changed map file or robot
+// preset under the same name must not reuse old rows.
+std::string mapContentKey(const Scenario& scenario) {
+  const GridGeometry& g = scenario.map.geometry();
+  const Eigen::MatrixXf& z = scenario.map.elevation();
+  std::ostringstream key;
+  key << std::setprecision(17) << g.size_x << ' ' << g.size_y << ' ' << g.resolution << ' '
+      << g.origin.x() << ' ' << g.origin.y() << " elevation "
+      << hex8(hashText(std::string(reinterpret_cast<const char*>(z.data()),
+                                   sizeof(float) * static_cast<std::size_t>(z.size()))));
+  if (!scenario.robot_file.empty()) key << " robot " << hashText(readFile(scenario.robot_file));
+  return key.str();
+}
+
+// Everything that changes an experiment's rows, hashed to 8 hex digits.
+std::string fingerprint(const Experiment& e, const BenchOmplOptions& o, const RunInfo& info) {
+  const NavTask& task = e.map->queries[e.query];
+  std::ostringstream key;
+  key << std::setprecision(17) << "planners";
+  for (const auto& p : e.planners) key << ' ' << p;
+  key << "\nruns " << e.runs << "\ntime_limit_s " << o.time_limit_s << "\nobjective " << o.objective
+      << "\nseed " << o.seed << "\nmap " << e.map->name << ' ' << e.map->content_key << "\nquery "
+      << e.query << "\ntask " << task.id << ' ' << task.start.x << ' ' << task.start.y << ' '
+      << task.start.yaw << ' ' << task.goal.x << ' ' << task.goal.y << ' ' << task.goal.yaw
+      << "\ngit " << info.git_revision;
+  return hex8(hashText(key.str()));
+}
+
+// The rows of an experiment's rows file; nullopt when it is missing or has a malformed line.
+std::optional<std::vector<RunRow>> readRows(const std::string& file) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) return std::nullopt;
+  std::vector<RunRow> rows;
+  std::istringstream in(readFile(file));
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty()) continue;
+    std::optional<RunRow> r = parseTsv(line);
+    if (!r) return std::nullopt;
+    rows.push_back(std::move(*r));
+  }
+  return rows;
+}
+
+std::string pathCsvFile(const BenchOmplOptions& o, const std::string& map_name, int query,
+                        const std::string& planner) {
+  return o.output_dir + "/paths/" + map_name + "_q" + std::to_string(query) + "_" + planner +
+         ".csv";
+}
+
+// Runs one experiment in the current (forked) process: writes the first path of each planner
+// to paths/, then the OMPL log, then (last, so a crash leaves none) the rows file.
+void runExperiment(const Experiment& e, const BenchOmplOptions& o) {
+  const TerrainPlanningContext& ctx = *e.map->ctx;
+  const std::string& map_name = e.map->name;
+  const NavTask& task = e.map->queries[e.query];
   const ObjectiveKind objective = parseObjective(o.objective, "bench ompl");
   auto si = makeSpaceInformation(ctx);
   og::SimpleSetup ss(si);
@@ -129,18 +228,17 @@ void runGroup(const TerrainPlanningContext& ctx, const std::string& map_name, in
   fromPose(task.goal, goal.get());
   ss.setStartAndGoalStates(start, goal, 0.5 * ctx.map().resolution());
   ss.setOptimizationObjective(makeObjective(si, ctx, objective));
-  const std::string experiment = map_name + "_q" + std::to_string(query) + "_" + group;
-  ompl::tools::Benchmark bench(ss, experiment);
-  for (const auto& name : planners) bench.addPlanner(makePlanner(name, si, ctx, objective));
+  ompl::tools::Benchmark bench(ss, e.name);
+  for (const auto& name : e.planners) bench.addPlanner(makePlanner(name, si, ctx, objective));
   bench.addExperimentParameter("map", "VARCHAR", map_name);
-  bench.addExperimentParameter("query", "INTEGER", std::to_string(query));
+  bench.addExperimentParameter("query", "INTEGER", std::to_string(e.query));
   bench.addExperimentParameter("task_id", "INTEGER", std::to_string(task.id));
   bench.addExperimentParameter("objective", "VARCHAR", o.objective);
 
   auto first_time = std::make_shared<double>(NAN);
   auto run_start = std::make_shared<std::chrono::steady_clock::time_point>();
   auto run_index = std::make_shared<std::map<std::string, int>>();
-  std::ofstream rows(o.output_dir + "/runs.tsv.part_" + experiment);
+  std::string rows;
   ss.getProblemDefinition()->setIntermediateSolutionCallback(
       [first_time, run_start](const ob::Planner*, const std::vector<const ob::State*>&,
                               const ob::Cost&) {
@@ -156,7 +254,7 @@ void runGroup(const TerrainPlanningContext& ctx, const std::string& map_name, in
                                                    ompl::tools::Benchmark::RunProperties& run) {
     RunRow r;
     r.map = map_name;
-    r.query = query;
+    r.query = e.query;
     r.planner = planner->getName();
     r.run = (*run_index)[r.planner]++;
     const auto pdef = planner->getProblemDefinition();
@@ -174,22 +272,59 @@ void runGroup(const TerrainPlanningContext& ctx, const std::string& map_name, in
       r.cost = m.cost;
       r.clearance_m = m.min_clearance_m;
       r.slope_rad = m.max_slope_rad;
-      if (r.run == 0)
-        viz::writePathCsv(path, o.output_dir + "/paths/" + map_name + "_q" + std::to_string(query) +
-                                    "_" + r.planner + ".csv");
+      if (r.run == 0) viz::writePathCsv(path, pathCsvFile(o, map_name, e.query, r.planner));
     }
     run["path cost REAL"] = r.solved ? toText(r.cost) : "";
     run["min clearance REAL"] = r.solved ? toText(r.clearance_m) : "";
     run["max slope REAL"] = r.solved ? toText(r.slope_rad) : "";
     run["time to first solution REAL"] = std::isnan(r.first_time_s) ? "" : toText(r.first_time_s);
     run["path valid BOOLEAN"] = r.valid ? "1" : "0";
-    rows << tsvLine(r) << "\n";
+    rows += tsvLine(r) + "\n";
   });
-  ompl::tools::Benchmark::Request req(o.time_limit_s, 4096.0, static_cast<unsigned>(runs), 0.05,
+  ompl::tools::Benchmark::Request req(o.time_limit_s, 4096.0, static_cast<unsigned>(e.runs), 0.05,
                                       /*displayProgress=*/false, /*saveConsoleOutput=*/false,
                                       /*simplify=*/false);
   bench.benchmark(req);
-  writeFileAtomically(o.output_dir + "/logs/" + experiment + ".log", benchmarkLogText(bench));
+  writeFileAtomically(e.log_file, benchmarkLogText(bench));
+  writeFileAtomically(e.rows_file, rows);
+}
+
+// Before an experiment runs again: removes its rows files (any fingerprint), log and first
+// paths, so that a rows file always belongs to the log beside it and a crash leaves nothing
+// stale for the summaries, the figure or benchmark.db.
+void forgetExperiment(const Experiment& e, const BenchOmplOptions& o) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const std::string prefix = e.name + "_";
+  for (const auto& entry : fs::directory_iterator(o.output_dir + "/.runs", ec)) {
+    const std::string file = entry.path().filename().string();
+    if (file.size() == prefix.size() + 12 && file.compare(0, prefix.size(), prefix) == 0 &&
+        file.compare(file.size() - 4, 4, ".tsv") == 0)
+      fs::remove(entry.path(), ec);
+  }
+  fs::remove(e.log_file, ec);
+  for (const auto& p : e.planners) fs::remove(pathCsvFile(o, e.map->name, e.query, p), ec);
+}
+
+// Runs one experiment in a forked process; "" when it exited with code 0, else how it ended.
+std::string runForked(const Experiment& e, const BenchOmplOptions& o) {
+  std::cout.flush();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    try {
+      runExperiment(e, o);
+    } catch (const std::exception& ex) {
+      std::cerr << "terranav: " << oneLine(ex.what()) << "\n";
+      _exit(3);
+    }
+    _exit(0);
+  }
+  int status = 0;
+  if (pid < 0) return "fork failed";
+  if (waitpid(pid, &status, 0) != pid) return "lost its process";
+  if (WIFSIGNALED(status)) return "killed by signal " + std::to_string(WTERMSIG(status));
+  if (WEXITSTATUS(status) != 0) return "exit code " + std::to_string(WEXITSTATUS(status));
+  return "";
 }
 
 double median(std::vector<double> v) {
@@ -273,6 +408,7 @@ void runBenchOmpl(const BenchOmplOptions& o_in) {
   for (const auto& p : o.planners) (isGridPlanner(p) ? grid : sampling).push_back(p);
   std::filesystem::create_directories(o.output_dir + "/logs");
   std::filesystem::create_directories(o.output_dir + "/paths");
+  std::filesystem::create_directories(o.output_dir + "/.runs");
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   setOmplSeed(o.seed);  // once, before any planner exists; every fork inherits this state
 
@@ -301,65 +437,88 @@ void runBenchOmpl(const BenchOmplOptions& o_in) {
 #endif
   );
 
-  std::vector<RunRow> rows;
-  std::vector<std::string> map_names;
+  // Every map first, so that the progress lines can count all experiments.
+  std::vector<std::unique_ptr<BenchMap>> maps;
   for (const std::string& file : o.scenarios) {
-    const Scenario scenario = loadInput(file, o.authors_data);
-    const std::string map_name = displayName(scenario, file);
-    map_names.push_back(map_name);
+    auto m = std::make_unique<BenchMap>();
+    m->scenario = loadInput(file, o.authors_data);
+    m->name = displayName(m->scenario, file);
     PlanningSetup setup;
-    if (!scenario.robot_file.empty()) setup.robot = loadRobotParams(scenario.robot_file);
-    const TerrainPlanningContext ctx(scenario.map, setup);
-    const std::vector<NavTask> queries = pickQueries(ctx, scenario.tasks, o.queries);
-    std::cout << map_name << ": " << queries.size() << " queries" << std::endl;
-    for (size_t q = 0; q < queries.size(); ++q) {
+    if (!m->scenario.robot_file.empty()) setup.robot = loadRobotParams(m->scenario.robot_file);
+    m->ctx = std::make_unique<TerrainPlanningContext>(m->scenario.map, setup);
+    m->queries = pickQueries(*m->ctx, m->scenario.tasks, o.queries);
+    m->content_key = mapContentKey(m->scenario);
+    std::cout << m->name << ": " << m->queries.size() << " queries" << std::endl;
+    maps.push_back(std::move(m));
+  }
+  std::vector<Experiment> experiments;
+  for (const auto& m : maps)
+    for (size_t q = 0; q < m->queries.size(); ++q)
       for (const auto& [group, list, runs] :
            {std::make_tuple(std::string("grid"), grid, 1),
             std::make_tuple(std::string("sampling"), sampling, o.runs)}) {
         if (list.empty()) continue;
-        std::cout << "  query " << q << " (task " << queries[q].id << "), " << group << ": "
-                  << list.size() << " planners x " << runs << " runs" << std::endl;
-        const pid_t pid = fork();
-        if (pid == 0) {
-          try {
-            runGroup(ctx, map_name, static_cast<int>(q), queries[q], list, runs, o, group);
-          } catch (const std::exception& e) {
-            std::cerr << "terranav: " << oneLine(e.what()) << "\n";
-            _exit(3);
-          }
-          _exit(0);
-        }
-        int status = 0;
-        waitpid(pid, &status, 0);
-        if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-          std::cout << "  query " << q << " " << group << ": experiment process failed (status "
-                    << status << "); its log is missing" << std::endl;
-        const std::string part =
-            o.output_dir + "/runs.tsv.part_" + map_name + "_q" + std::to_string(q) + "_" + group;
-        std::ifstream in(part);
-        std::string line;
-        while (std::getline(in, line))
-          if (!line.empty()) rows.push_back(parseTsv(line));
-        std::filesystem::remove(part);
+        Experiment e;
+        e.map = m.get();
+        e.query = static_cast<int>(q);
+        e.group = group;
+        e.planners = list;
+        e.runs = runs;
+        e.name = m->name + "_q" + std::to_string(q) + "_" + group;
+        e.log_file = o.output_dir + "/logs/" + e.name + ".log";
+        e.rows_file = o.output_dir + "/.runs/" + e.name + "_" + fingerprint(e, o, info) + ".tsv";
+        experiments.push_back(std::move(e));
       }
+
+  std::vector<RunRow> rows;
+  int resumed = 0, ran = 0, failed = 0;
+  for (size_t k = 0; k < experiments.size(); ++k) {
+    const Experiment& e = experiments[k];
+    std::optional<std::vector<RunRow>> got;
+    if (!o.no_resume && std::filesystem::exists(e.log_file)) got = readRows(e.rows_file);
+    std::cout << "[" << k + 1 << "/" << experiments.size() << "] " << e.map->name << " query "
+              << e.query << " (task " << e.map->queries[e.query].id << "), " << e.group << ": "
+              << e.planners.size() << " planners x " << e.runs << " runs"
+              << (got ? " (resumed)" : "") << std::endl;
+    if (got) {
+      ++resumed;
+    } else {
+      forgetExperiment(e, o);
+      std::string failure = runForked(e, o);
+      if (failure.empty() && !(got = readRows(e.rows_file))) failure = "unreadable rows file";
+      if (!got) {
+        forgetExperiment(e, o);  // a half-finished experiment leaves nothing to resume from
+        std::cout << "  " << e.name << ": failed (" << failure << "); its log and rows are not kept"
+                  << std::endl;
+        ++failed;
+        continue;
+      }
+      ++ran;
     }
+    for (RunRow& r : *got) rows.push_back(std::move(r));
+  }
+  std::cout << experiments.size() << " experiments: " << resumed << " resumed, " << ran << " run, "
+            << failed << " failed" << std::endl;
+
+  std::vector<std::string> map_names;
+  for (const auto& m : maps) {
+    const std::string& map_name = m->name;
+    map_names.push_back(map_name);
     // Figure: each planner's first path of every query on the map.
     viz::LayerFigureSpec spec;
     spec.title = map_name + ": first path of each planner (" + o.objective + " objective)";
     spec.colour_bar_label = "elevation [m]";
-    viz::Figure figure = viz::elevationFigure(scenario.map, spec);
+    viz::Figure figure = viz::elevationFigure(m->scenario.map, spec);
     const viz::Rgba blocked{0.35, 0.0, 0.45, 0.45};
-    figure.drawMask(ctx.searchGrid().free, 0, blocked);
+    figure.drawMask(m->ctx->searchGrid().free, 0, blocked);
     figure.addLegendEntry("not valid at every heading", blocked);
     const std::vector<viz::Rgba> colours = {
         {0.9, 0.1, 0.1, 1}, {0.1, 0.3, 0.9, 1}, {0.0, 0.6, 0.2, 1}, {0.9, 0.6, 0.0, 1},
         {0.6, 0.0, 0.7, 1}, {0.0, 0.7, 0.7, 1}, {0.4, 0.4, 0.4, 1}, {0.7, 0.4, 0.2, 1}};
     for (size_t i = 0; i < o.planners.size(); ++i) {
       std::vector<Path> paths;
-      for (size_t q = 0; q < queries.size(); ++q) {
-        const std::string& name = o.planners[i];
-        const std::string csv =
-            o.output_dir + "/paths/" + map_name + "_q" + std::to_string(q) + "_" + name + ".csv";
+      for (size_t q = 0; q < m->queries.size(); ++q) {
+        const std::string csv = pathCsvFile(o, map_name, static_cast<int>(q), o.planners[i]);
         if (std::filesystem::exists(csv)) paths.push_back(viz::readPathCsv(csv));
       }
       viz::LineStyle style;
@@ -368,7 +527,7 @@ void runBenchOmpl(const BenchOmplOptions& o_in) {
       style.dashed = i >= colours.size();
       viz::drawPathGroup(figure, paths, style, o.planners[i]);
     }
-    viz::drawTasks(figure, queries);
+    viz::drawTasks(figure, m->queries);
     figure.writePng(o.output_dir + "/paths_" + map_name + ".png");
   }
 
@@ -410,7 +569,9 @@ void addBenchOmplCommand(CLI::App& app) {
   cmd->add_option("--scenarios", o->scenarios,
                   "Scenario or map files (default: authors_map_1..3 and sim_world)");
   addAuthorsDataOption(*cmd, o->authors_data);
-  cmd->add_option("--planners", o->planners, "Planner names (default: all registered)");
+  cmd->add_option("--planners", o->planners,
+                  "Planner names, separated by spaces or commas (default: all registered)")
+      ->delimiter(',');
   cmd->add_option("--queries", o->queries, "Task pairs per map, spread over the task list")
       ->capture_default_str();
   cmd->add_option("--runs", o->runs, "Runs per sampling planner and query")->capture_default_str();
@@ -418,6 +579,8 @@ void addBenchOmplCommand(CLI::App& app) {
   cmd->add_option("--objective", o->objective, "terrain or length")->capture_default_str();
   cmd->add_option("--seed", o->seed, "OMPL seed, set once per run")->capture_default_str();
   cmd->add_option("--output-dir", o->output_dir, "Output folder")->capture_default_str();
+  cmd->add_flag("--no-resume", o->no_resume,
+                "Rerun experiments already finished in <output>/.runs");
   cmd->add_option("--source-dir", o->source_dir,
                   "Repository root holding scenarios/ (default: $TERRANAV_SOURCE_DIR or .)");
   cmd->callback([o] { runBenchOmpl(*o); });

@@ -18,6 +18,7 @@
 
 #include "terranav/core/atomic_file.hpp"
 #include "terranav/core/error.hpp"
+#include "terranav/core/text_hash.hpp"
 #include "terranav/costs/terrain_cost_model.hpp"
 #include "terranav/costs/trajectory_cost.hpp"
 #include "terranav/terrain/scenario.hpp"
@@ -163,12 +164,6 @@ std::optional<TaskRecord> deserialize(const std::string& file) {
   for (Pose2 p; in >> p.x >> p.y >> p.yaw;) r.trajectory.push_back(p);
   if (static_cast<int>(r.trajectory.size()) != r.steps + 1) return std::nullopt;
   return r;
-}
-
-std::uint64_t hashText(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a
-  for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
-  return h;
 }
 
 /// A loaded map with everything its tasks share (immutable during the run).

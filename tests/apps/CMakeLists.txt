@@ -25,6 +25,8 @@ set(_cases
   error_scenario_unknown_key
   error_bad_path_csv
   plan
+  plan_params
+  bench_ompl
   authors_map_1)
 foreach(_case ${_cases})
   add_test(NAME apps.cli.${_case}

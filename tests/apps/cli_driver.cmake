@@ -23,6 +23,16 @@ function(run expected)
   set(RUN_ERR "${err}" PARENT_SCOPE)
 endfunction()
 
+# expect_contains(<text> <what> <substring>...): text (named `what` in the failure) contains each.
+function(expect_contains text what)
+  foreach(part ${ARGN})
+    string(FIND "${text}" "${part}" at)
+    if(at EQUAL -1)
+      message(FATAL_ERROR "${what} does not contain '${part}':\n${text}")
+    endif()
+  endforeach()
+endfunction()
+
 # expect_one_error_line(<substring>...): stderr is one line "terranav: ..." containing each.
 function(expect_one_error_line)
   string(REGEX REPLACE "\n$" "" err "${RUN_ERR}")
@@ -36,12 +46,7 @@ function(expect_one_error_line)
   if(NOT err MATCHES "^terranav: ")
     message(FATAL_ERROR "stderr does not start with 'terranav: ': ${err}")
   endif()
-  foreach(part ${ARGN})
-    string(FIND "${err}" "${part}" at)
-    if(at EQUAL -1)
-      message(FATAL_ERROR "stderr does not name '${part}': ${err}")
-    endif()
-  endforeach()
+  expect_contains("${err}" "stderr" ${ARGN})
 endfunction()
 
 # expect_png(<file> <min size in bytes>): the file exists, has the PNG signature and some size.
@@ -57,6 +62,35 @@ function(expect_png file min_bytes)
   if(bytes LESS min_bytes)
     message(FATAL_ERROR "${file} has only ${bytes} bytes")
   endif()
+endfunction()
+
+# write_task_scenario(<file>): 4 x 3 m flat ground at 5 cm with a 0.5 m block across y = 1.5 m
+# and two tasks around it whose start and goal are free at every heading.
+function(write_task_scenario file)
+  file(WRITE "${file}" "name: blocktasks
+terrain:
+  size: [4.0, 3.0]
+  origin: [0.0, 0.0]
+  resolution: 0.05
+  primitives:
+    - {type: box, min: [1.8, 0.8], max: [2.2, 2.2], top: 0.5}
+tasks:
+  list:
+    - {start: [0.5, 1.5], goal: [3.5, 1.5]}
+    - {start: [0.5, 0.4], goal: [3.5, 2.6]}
+")
+endfunction()
+
+# count_lines(<file> <variable>): number of lines of a text file.
+function(count_lines file variable)
+  file(STRINGS "${file}" lines)
+  list(LENGTH lines n)
+  set(${variable} ${n} PARENT_SCOPE)
+endfunction()
+
+# expect_out(<substring>...): stdout of the last run contains each.
+function(expect_out)
+  expect_contains("${RUN_OUT}" "stdout" ${ARGN})
 endfunction()
 
 # An asymmetric 8 x 6 cell map (0.5 m cells, x in [0, 4], y in [0, 3]) with a 0.6 m block in
@@ -291,6 +325,102 @@ elseif(CASE STREQUAL "plan")
   expect_one_error_line("block.yaml" "--goal" "2,1.5")
   run(2 plan block.yaml --planner nosuchplanner --start 0.5,1.5 --goal 3.5,1.5)
   expect_one_error_line("nosuchplanner")
+
+elseif(CASE STREQUAL "bench_ompl")
+  # One map, one query, one grid and one sampling planner: two experiments, 1 + 2 runs.
+  write_task_scenario("${WORK_DIR}/tasks.yaml")
+  set(bench bench ompl --scenarios tasks.yaml --planners thetastar,rrtconnect --queries 1
+      --runs 2 --time-limit 0.2 --output-dir out)
+  run(0 ${bench})
+  expect_out("[1/2] blocktasks query 0 (task 0), grid" "[2/2] blocktasks query 0 (task 0), sampling"
+             "2 experiments: 0 resumed, 2 run, 0 failed")
+  file(GLOB logs "${WORK_DIR}/out/logs/*.log")
+  list(LENGTH logs n)
+  if(NOT n EQUAL 2)
+    message(FATAL_ERROR "expected 2 OMPL logs, found ${n}: ${logs}")
+  endif()
+  foreach(log ${logs})
+    file(STRINGS "${log}" first LIMIT_COUNT 1)
+    if(NOT first STREQUAL "OMPL version 1.5.2")
+      message(FATAL_ERROR "${log} starts with '${first}', expected 'OMPL version 1.5.2'")
+    endif()
+    file(READ "${log}" text)
+    foreach(property "path cost REAL" "min clearance REAL" "max slope REAL"
+            "time to first solution REAL")
+      string(FIND "${text}" "\n${property}\n" at)
+      if(at EQUAL -1)
+        message(FATAL_ERROR "${log} lacks the property '${property}'")
+      endif()
+    endforeach()
+  endforeach()
+  file(READ "${WORK_DIR}/out/summary_blocktasks.md" summary)
+  foreach(planner thetastar rrtconnect)
+    if(NOT summary MATCHES "\n\\| ${planner} \\| ")
+      message(FATAL_ERROR "summary_blocktasks.md has no row for ${planner}:\n${summary}")
+    endif()
+  endforeach()
+  count_lines("${WORK_DIR}/out/runs.tsv" rows)
+  if(NOT rows EQUAL 4)  # header + 1 grid run + 2 sampling runs
+    message(FATAL_ERROR "runs.tsv has ${rows} lines, expected 4")
+  endif()
+  file(GLOB cached RELATIVE "${WORK_DIR}/out/.runs" "${WORK_DIR}/out/.runs/*")
+  foreach(group grid sampling)
+    if(NOT cached MATCHES "(^|;)blocktasks_q0_${group}_[0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f]\\.tsv(;|$)")
+      message(FATAL_ERROR "no .runs file for the ${group} experiment: ${cached}")
+    endif()
+  endforeach()
+  file(READ "${WORK_DIR}/out/runs.tsv" first_tsv)
+
+  # The same call reuses both experiments and writes the same rows.
+  run(0 ${bench})
+  expect_out("grid: 1 planners x 1 runs (resumed)" "sampling: 1 planners x 2 runs (resumed)"
+             "2 experiments: 2 resumed, 0 run, 0 failed")
+  file(READ "${WORK_DIR}/out/runs.tsv" second_tsv)
+  if(NOT second_tsv STREQUAL first_tsv)
+    message(FATAL_ERROR "a resumed call changed runs.tsv:\n${first_tsv}\nthen\n${second_tsv}")
+  endif()
+  # An experiment whose log is missing runs again (a crashed one leaves no .runs file).
+  file(REMOVE "${WORK_DIR}/out/logs/blocktasks_q0_grid.log")
+  run(0 ${bench})
+  expect_out("grid: 1 planners x 1 runs\n" "sampling: 1 planners x 2 runs (resumed)"
+             "2 experiments: 1 resumed, 1 run, 0 failed")
+  # --no-resume, and a changed option, run everything again; stale .runs files are replaced.
+  run(0 ${bench} --no-resume)
+  expect_out("2 experiments: 0 resumed, 2 run, 0 failed")
+  run(0 ${bench} --seed 2)
+  expect_out("2 experiments: 0 resumed, 2 run, 0 failed")
+  count_lines("${WORK_DIR}/out/runs.tsv" rows)
+  file(GLOB cached "${WORK_DIR}/out/.runs/*")
+  list(LENGTH cached n)
+  if(NOT rows EQUAL 4 OR NOT n EQUAL 2)
+    message(FATAL_ERROR "after reruns: runs.tsv has ${rows} lines (expected 4), .runs holds ${n} "
+                        "files (expected 2): ${cached}")
+  endif()
+
+  run(2 bench ompl --scenarios tasks.yaml --planners nosuchplanner --output-dir out)
+  expect_one_error_line("--planners" "nosuchplanner")
+  run(2 bench ompl --scenarios tasks.yaml --runs 0 --output-dir out)
+  expect_one_error_line("--runs" "0")
+
+elseif(CASE STREQUAL "plan_params")
+  write_task_scenario("${WORK_DIR}/tasks.yaml")
+  set(plan plan tasks.yaml --planner rrtconnect --task 0 --time-limit 0.2)
+  file(WRITE "${WORK_DIR}/good.yaml" "rrtconnect:\n  range: 0.5\n")
+  run(0 ${plan} --planner-params good.yaml)
+  expect_out("status solved")
+  file(WRITE "${WORK_DIR}/bad_key.yaml" "rrtconnect:\n  range: 0.5\n  bogus_range: 1\n")
+  run(2 ${plan} --planner-params bad_key.yaml)
+  expect_one_error_line("bad_key.yaml" "rrtconnect.bogus_range" "intermediate_states")
+  file(WRITE "${WORK_DIR}/bad_value.yaml" "rrtstar:\n  number_sampling_attempts: abc\n")
+  run(2 plan tasks.yaml --planner rrtstar --task 0 --time-limit 0.2 --planner-params bad_value.yaml)
+  # plan applies the parameters with OMPL's console at its default level, so OMPL's own warning
+  # ("Invalid value format specified for parameter ...") comes first; check the last line only.
+  string(REGEX REPLACE "\n+$" "" RUN_ERR "${RUN_ERR}")
+  string(REGEX REPLACE "^.*\n" "" RUN_ERR "${RUN_ERR}")
+  expect_one_error_line("bad_value.yaml" "rrtstar.number_sampling_attempts" "abc")
+  file(WRITE "${WORK_DIR}/bad_planner.yaml" "rrtconnects:\n  range: 0.5\n")
+  run(2 ${plan} --planner-params bad_planner.yaml)
+  expect_one_error_line("bad_planner.yaml" "rrtconnects" "valid keys" "thetastar")
 
 elseif(CASE STREQUAL "authors_map_1")
   if("$ENV{TERRANAV_AUTHORS_DATA}" STREQUAL "")
