@@ -87,16 +87,25 @@ void runPlan(const PlanCommandOptions& o) {
     request.start = parsePose(o.start, "--start", request.start_yaw_given);
     request.goal = parsePose(o.goal, "--goal", request.goal_yaw_given);
   }
-  std::unique_ptr<ConfigNode> params;
+  std::unique_ptr<ConfigNode> all_params, params;
   if (!o.params_file.empty()) {
-    const ConfigNode all = ConfigNode::loadFile(o.params_file);
-    all.allowOnly(plannerNames());
-    if (all.has(o.planner)) params = std::make_unique<ConfigNode>(all.child(o.planner));
+    all_params = std::make_unique<ConfigNode>(ConfigNode::loadFile(o.params_file));
+    all_params->allowOnly(plannerNames());
+    if (all_params->has(o.planner))
+      params = std::make_unique<ConfigNode>(all_params->child(o.planner));
     request.planner_params = params.get();
   }
   PlanningSetup setup;
   if (!scenario.robot_file.empty()) setup.robot = loadRobotParams(scenario.robot_file);
   const TerrainPlanningContext context(scenario.map, setup);
+  if (all_params) {
+    // Every section is checked, not only the chosen planner's: a typo elsewhere in the file
+    // would otherwise surface only when that planner is run.
+    const auto si = makeSpaceInformation(context);
+    for (const std::string& name : plannerNames())
+      if (all_params->has(name))
+        applyPlannerParams(*makePlanner(name, si, context), all_params->child(name));
+  }
   const PlanResult r = planPath(context, request);
   // An unusable start or goal is bad input for the command (exit 2), not a planning outcome.
   if (r.status == PlanStatus::kInvalidStart || r.status == PlanStatus::kInvalidGoal) {

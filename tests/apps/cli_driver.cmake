@@ -413,11 +413,14 @@ elseif(CASE STREQUAL "plan_params")
   expect_one_error_line("bad_key.yaml" "rrtconnect.bogus_range" "intermediate_states")
   file(WRITE "${WORK_DIR}/bad_value.yaml" "rrtstar:\n  number_sampling_attempts: abc\n")
   run(2 plan tasks.yaml --planner rrtstar --task 0 --time-limit 0.2 --planner-params bad_value.yaml)
-  # plan applies the parameters with OMPL's console at its default level, so OMPL's own warning
-  # ("Invalid value format specified for parameter ...") comes first; check the last line only.
-  string(REGEX REPLACE "\n+$" "" RUN_ERR "${RUN_ERR}")
-  string(REGEX REPLACE "^.*\n" "" RUN_ERR "${RUN_ERR}")
   expect_one_error_line("bad_value.yaml" "rrtstar.number_sampling_attempts" "abc")
+  file(WRITE "${WORK_DIR}/bad_real.yaml" "rrtconnect:\n  range: abc\n")
+  run(2 ${plan} --planner-params bad_real.yaml)
+  expect_one_error_line("bad_real.yaml" "rrtconnect.range" "abc")
+  # A section for another planner than --planner is checked too.
+  file(WRITE "${WORK_DIR}/other.yaml" "rrtconnect:\n  range: 0.5\nrrtstar:\n  bogus: 1\n")
+  run(2 ${plan} --planner-params other.yaml)
+  expect_one_error_line("other.yaml" "rrtstar.bogus")
   file(WRITE "${WORK_DIR}/bad_planner.yaml" "rrtconnects:\n  range: 0.5\n")
   run(2 ${plan} --planner-params bad_planner.yaml)
   expect_one_error_line("bad_planner.yaml" "rrtconnects" "valid keys" "thetastar")

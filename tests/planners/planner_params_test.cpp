@@ -63,11 +63,9 @@ TEST_F(PlannerParams, RejectedValueNamesTheValue) {
   EXPECT_EQ(after, before);
 }
 
-// OMPL 1.5.2's real-valued parameters parse with ompl::stod, which throws ompl::Exception
-// ("Failed converting string to real number") instead of the std::invalid_argument that
-// SpecificParam::setValue catches; applyPlannerParams lets it through, so the error names
-// neither file, key nor value. Enable when applyPlannerParams turns it into an InputError.
-TEST_F(PlannerParams, DISABLED_UnreadableRealValueNamesTheValue) {
+// OMPL 1.5.2's real-valued parameters throw ("Failed converting string to real number")
+// instead of returning false from setParam; applyPlannerParams turns that into an InputError.
+TEST_F(PlannerParams, UnreadableRealValueNamesTheValue) {
   const auto p = planner("rrtconnect");
   const ConfigNode params = section("rrtconnect:\n  range: abc\n", "rrtconnect");
   expectInputError([&] { applyPlannerParams(*p, params); },

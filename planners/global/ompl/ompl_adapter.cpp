@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <sstream>
 
 #include <ompl/base/goals/GoalState.h>
@@ -24,6 +25,7 @@
 #include <ompl/geometric/planners/sst/SST.h>
 
 #include <ompl/config.h>
+#include <ompl/util/Console.h>
 
 #include "terranav/core/error.hpp"
 #include "terranav/core/yaml_config.hpp"
@@ -371,13 +373,25 @@ void applyPlannerParams(ob::Planner& planner, const ConfigNode& params) {
   if (!params.isMap()) params.fail("expected a mapping of planner parameters");
   std::vector<std::string> valid;
   planner.params().getParamNames(valid);
+  const std::string valid_text = valid.empty() ? "(none)" : joined(valid);
+  // OMPL reports a rejected value on its console as well; the InputError below says it once.
+  struct QuietOmpl {
+    ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+    QuietOmpl() { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); }
+    ~QuietOmpl() { ompl::msg::setLogLevel(level); }
+  } quiet;
   for (const auto& kv : params.yaml()) {
     const std::string key = kv.first.as<std::string>();
     TERRANAV_REQUIRE(planner.params().hasParam(key), params.source(), params.keyPath(key),
-                     "unknown parameter of " + planner.getName() + "; valid: " + joined(valid),
-                     key);
+                     "unknown parameter of " + planner.getName() + "; valid: " + valid_text, key);
     const std::string value = params.child(key).as<std::string>();
-    TERRANAV_REQUIRE(planner.params().setParam(key, value), params.source(), params.keyPath(key),
+    bool accepted = false;
+    try {
+      accepted = planner.params().setParam(key, value);
+    } catch (const std::exception&) {
+      accepted = false;  // OMPL 1.5 throws when a real-valued parameter does not parse
+    }
+    TERRANAV_REQUIRE(accepted, params.source(), params.keyPath(key),
                      "value rejected by " + planner.getName(), value);
   }
 }
