@@ -425,7 +425,14 @@ void runBenchOmpl(const BenchOmplOptions& o_in) {
                                    o.objective,
                                    "--seed",
                                    std::to_string(o.seed),
-                                   "--scenarios"};
+                                   "--output-dir",
+                                   o.output_dir};
+  if (!o_in.planners.empty()) {
+    std::string list;
+    for (const auto& p : o.planners) list += (list.empty() ? "" : ",") + p;
+    args.insert(args.end(), {"--planners", list});
+  }
+  args.push_back("--scenarios");
   for (const auto& s : o.scenarios) args.push_back(s);
   std::vector<const char*> argv;
   for (const auto& a : args) argv.push_back(a.c_str());
