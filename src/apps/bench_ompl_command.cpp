@@ -26,6 +26,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -75,6 +76,7 @@ struct RunRow {
   int query = 0, run = 0;
   bool solved = false, valid = false;
   double time_s = 0, first_time_s = 0, length_m = 0, cost = 0, clearance_m = 0, slope_rad = 0;
+  bool crashed = false;  ///< the planner killed its experiment's process (no metrics)
 };
 
 std::string sourceDirDefault() {
@@ -106,17 +108,18 @@ std::string tsvLine(const RunRow& r) {
   std::ostringstream o;
   o << std::setprecision(9) << r.map << '\t' << r.query << '\t' << r.planner << '\t' << r.run
     << '\t' << r.solved << '\t' << r.valid << '\t' << r.time_s << '\t' << r.first_time_s << '\t'
-    << r.length_m << '\t' << r.cost << '\t' << r.clearance_m << '\t' << r.slope_rad;
+    << r.length_m << '\t' << r.cost << '\t' << r.clearance_m << '\t' << r.slope_rad << '\t'
+    << r.crashed;
   return o.str();
 }
 
-// One row of tsvLine's format; nullopt unless it has its 12 fields, each readable ("nan" too:
+// One row of tsvLine's format; nullopt unless it has its 13 fields, each readable ("nan" too:
 // an unsolved run has no first solution time).
 std::optional<RunRow> parseTsv(const std::string& line) {
   std::vector<std::string> f;
   std::istringstream in(line);
   for (std::string field; std::getline(in, field, '\t');) f.push_back(field);
-  if (f.size() != 12) return std::nullopt;
+  if (f.size() != 13) return std::nullopt;
   const auto number = [](const std::string& text, double& value) {
     char* end = nullptr;
     value = std::strtod(text.c_str(), &end);
@@ -125,8 +128,9 @@ std::optional<RunRow> parseTsv(const std::string& line) {
   RunRow r;
   r.map = f[0];
   r.planner = f[2];
-  double query = 0, run = 0, solved = 0, valid = 0;
-  bool ok = number(f[1], query) && number(f[3], run) && number(f[4], solved) && number(f[5], valid);
+  double query = 0, run = 0, solved = 0, valid = 0, crashed = 0;
+  bool ok = number(f[1], query) && number(f[3], run) && number(f[4], solved) &&
+            number(f[5], valid) && number(f[12], crashed);
   double* const reals[] = {&r.time_s, &r.first_time_s, &r.length_m,
                            &r.cost,   &r.clearance_m,  &r.slope_rad};
   for (int i = 0; i < 6; ++i) ok = ok && number(f[6 + i], *reals[i]);
@@ -135,6 +139,7 @@ std::optional<RunRow> parseTsv(const std::string& line) {
   r.run = static_cast<int>(run);
   r.solved = solved != 0;
   r.valid = valid != 0;
+  r.crashed = crashed != 0;
   return r;
 }
 
@@ -157,6 +162,8 @@ struct Experiment {
   std::string name;       ///< <map>_q<query>_<group>, the log's and the experiment's name
   std::string log_file;   ///< <output>/logs/<name>.log
   std::string rows_file;  ///< <output>/.runs/<name>_<fingerprint>.tsv
+  /// <output>/.runs/<name>.running: "planner<TAB>run" of the run in progress (names a crash)
+  std::string running_file;
 };
 
 std::string hex8(std::uint64_t h) {
@@ -246,7 +253,12 @@ void runExperiment(const Experiment& e, const BenchOmplOptions& o) {
           *first_time =
               std::chrono::duration<double>(std::chrono::steady_clock::now() - *run_start).count();
       });
-  bench.setPreRunEvent([first_time, run_start](const ob::PlannerPtr&) {
+  bench.setPreRunEvent([&e, first_time, run_start, run_index](const ob::PlannerPtr& planner) {
+    std::ofstream(e.running_file, std::ios::trunc)
+        << planner->getName() << '\t' << (*run_index)[planner->getName()] << '\n';
+    // Fault injection for the tests of the crash handling: abort in this planner's first run.
+    const char* abort_in = std::getenv("TERRANAV_BENCH_ABORT_IN");
+    if (abort_in && planner->getName() == abort_in) std::abort();
     *first_time = NAN;
     *run_start = std::chrono::steady_clock::now();
   });
@@ -327,6 +339,56 @@ std::string runForked(const Experiment& e, const BenchOmplOptions& o) {
   return "";
 }
 
+// Runs an experiment in forked processes. When a process dies inside one planner's run (an
+// OMPL assertion or crash), that planner is dropped, its runs are recorded as crashed, and the
+// others run again; the rows file then holds both. nullopt when nothing could be kept.
+std::optional<std::vector<RunRow>> runExperimentForked(const Experiment& e,
+                                                       const BenchOmplOptions& o) {
+  Experiment attempt = e;
+  std::vector<std::string> crashed;
+  for (;;) {
+    forgetExperiment(e, o);
+    std::string failure = runForked(attempt, o), planner, run;
+    if (!failure.empty()) {
+      std::ifstream running(e.running_file);
+      if (std::getline(running, planner, '\t') && std::getline(running, run))
+        failure += " in " + planner + ", run " + run;
+    }
+    std::filesystem::remove(e.running_file);
+    std::optional<std::vector<RunRow>> rows;
+    if (failure.empty() && !(rows = readRows(e.rows_file))) failure = "unreadable rows file";
+    if (rows) {
+      if (crashed.empty()) return rows;
+      for (const std::string& name : crashed)
+        for (int k = 0; k < e.runs; ++k) {
+          RunRow r;
+          r.map = e.map->name;
+          r.query = e.query;
+          r.planner = name;
+          r.run = k;
+          r.time_s = r.first_time_s = NAN;
+          r.crashed = true;
+          rows->push_back(r);
+        }
+      std::string text;
+      for (const RunRow& r : *rows) text += tsvLine(r) + "\n";
+      writeFileAtomically(e.rows_file, text);
+      return rows;
+    }
+    const auto it = std::find(attempt.planners.begin(), attempt.planners.end(), planner);
+    if (it == attempt.planners.end() || attempt.planners.size() == 1) {
+      forgetExperiment(e, o);  // a half-finished experiment leaves nothing to resume from
+      std::cout << "  " << e.name << ": failed (" << failure << "); its log and rows are not kept"
+                << std::endl;
+      return std::nullopt;
+    }
+    attempt.planners.erase(it);
+    crashed.push_back(planner);
+    std::cout << "  " << e.name << ": failed (" << failure << "); running the other "
+              << attempt.planners.size() << " planners again without " << planner << std::endl;
+  }
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return NAN;
   std::sort(v.begin(), v.end());
@@ -356,18 +418,22 @@ std::string summarise(const std::string& map_name, const std::vector<RunRow>& ro
      << " s, objective: " << o.objective << "\n\n"
      << "Cost = integral of (1 + terrain cost) per metre along the path, recomputed for every "
         "planner by the shared evaluator; ratios are medians of value / Theta*'s value on the "
-        "same query. Success = exact solution whose dense re-check passed.\n\n"
+        "same query. Success = exact solution whose dense re-check passed; a crashed run "
+        "(the planner killed its experiment's process) counts as a failure.\n\n"
      << "| planner | runs | success % | median time s | median first solution s | median cost "
         "| median length m | cost / Theta* | length / Theta* | within 5 % of Theta* cost |\n"
      << "|---|---|---|---|---|---|---|---|---|---|\n";
+  std::string crash_notes;
   for (const std::string& planner : planner_order) {
     std::vector<double> time, first, cost, length, cost_ratio, length_ratio;
     int n = 0, ok = 0;
+    std::set<int> crashed_queries;
     std::string name = planner;
     for (const RunRow& r : rows) {
       if (r.map != map_name || r.planner != planner) continue;
       ++n;
-      time.push_back(r.time_s);
+      if (r.crashed) crashed_queries.insert(r.query);
+      if (std::isfinite(r.time_s)) time.push_back(r.time_s);
       if (!(r.solved && r.valid)) continue;
       ++ok;
       if (std::isfinite(r.first_time_s)) first.push_back(r.first_time_s);
@@ -385,7 +451,15 @@ std::string summarise(const std::string& map_name, const std::vector<RunRow>& ro
        << fmt(median(time)) << " | " << fmt(median(first)) << " | " << fmt(median(cost)) << " | "
        << fmt(median(length)) << " | " << fmt(cr) << " | " << fmt(median(length_ratio)) << " | "
        << (std::isfinite(cr) ? (cr <= 1.05 ? "yes" : "no") : "-") << " |\n";
+    if (!crashed_queries.empty()) {
+      crash_notes += "- " + name + " killed the experiment process on quer" +
+                     (crashed_queries.size() == 1 ? "y" : "ies");
+      for (int q : crashed_queries) crash_notes += " " + std::to_string(q);
+      crash_notes +=
+          " (its runs there count as failures; the other planners ran again without it)\n";
+    }
   }
+  if (!crash_notes.empty()) md << "\nCrashes:\n" << crash_notes;
   return md.str();
 }
 
@@ -474,6 +548,7 @@ void runBenchOmpl(const BenchOmplOptions& o_in) {
         e.name = m->name + "_q" + std::to_string(q) + "_" + group;
         e.log_file = o.output_dir + "/logs/" + e.name + ".log";
         e.rows_file = o.output_dir + "/.runs/" + e.name + "_" + fingerprint(e, o, info) + ".tsv";
+        e.running_file = o.output_dir + "/.runs/" + e.name + ".running";
         experiments.push_back(std::move(e));
       }
 
@@ -489,18 +564,11 @@ void runBenchOmpl(const BenchOmplOptions& o_in) {
               << (got ? " (resumed)" : "") << std::endl;
     if (got) {
       ++resumed;
-    } else {
-      forgetExperiment(e, o);
-      std::string failure = runForked(e, o);
-      if (failure.empty() && !(got = readRows(e.rows_file))) failure = "unreadable rows file";
-      if (!got) {
-        forgetExperiment(e, o);  // a half-finished experiment leaves nothing to resume from
-        std::cout << "  " << e.name << ": failed (" << failure << "); its log and rows are not kept"
-                  << std::endl;
-        ++failed;
-        continue;
-      }
+    } else if ((got = runExperimentForked(e, o))) {
       ++ran;
+    } else {
+      ++failed;
+      continue;
     }
     for (RunRow& r : *got) rows.push_back(std::move(r));
   }
@@ -540,7 +608,7 @@ void runBenchOmpl(const BenchOmplOptions& o_in) {
 
   std::string tsv =
       "map\tquery\tplanner\trun\tsolved\tvalid\ttime_s\tfirst_solution_s\tlength_m\tcost\t"
-      "min_clearance_m\tmax_slope_rad\n";
+      "min_clearance_m\tmax_slope_rad\tcrashed\n";
   for (const RunRow& r : rows) tsv += tsvLine(r) + "\n";
   writeFileAtomically(o.output_dir + "/runs.tsv", tsv);
   const std::vector<std::string>& order = o.planners;

@@ -10,9 +10,10 @@ endforeach()
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 
-# run(<expected exit code> args...): runs terranav in WORK_DIR; sets RUN_OUT and RUN_ERR.
+# run(<expected exit code> args...): runs terranav in WORK_DIR (behind ${RUN_PREFIX}, e.g.
+# "cmake -E env VAR=value", when set); sets RUN_OUT and RUN_ERR.
 function(run expected)
-  execute_process(COMMAND "${TERRANAV}" ${ARGN}
+  execute_process(COMMAND ${RUN_PREFIX} "${TERRANAV}" ${ARGN}
                   WORKING_DIRECTORY "${WORK_DIR}"
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT "${rc}" STREQUAL "${expected}")
@@ -396,6 +397,28 @@ elseif(CASE STREQUAL "bench_ompl")
     message(FATAL_ERROR "after reruns: runs.tsv has ${rows} lines (expected 4), .runs holds ${n} "
                         "files (expected 2): ${cached}")
   endif()
+
+  # A planner that kills its experiment's process: the others run again without it, and its
+  # runs are kept as crashed (TERRANAV_BENCH_ABORT_IN makes the named planner abort).
+  set(crash bench ompl --scenarios tasks.yaml --planners thetastar,rrtconnect,rrtstar --queries 1
+      --runs 2 --time-limit 0.2 --output-dir crash)
+  set(RUN_PREFIX "${CMAKE_COMMAND}" -E env TERRANAV_BENCH_ABORT_IN=rrtconnect)
+  run(0 ${crash})
+  unset(RUN_PREFIX)
+  expect_out("failed (killed by signal 6 in rrtconnect, run 0); running the other 1 planners "
+             "again without rrtconnect" "2 experiments: 0 resumed, 2 run, 0 failed")
+  file(READ "${WORK_DIR}/crash/summary_blocktasks.md" summary)
+  if(NOT summary MATCHES "\n\\| rrtconnect \\| 2 \\| 0 \\| " OR
+     NOT summary MATCHES "\n\\| rrtstar \\| 2 \\| 100 \\| " OR
+     NOT summary MATCHES "rrtconnect killed the experiment process on query 0")
+    message(FATAL_ERROR "the summary does not report the crash as expected:\n${summary}")
+  endif()
+  count_lines("${WORK_DIR}/crash/runs.tsv" rows)
+  if(NOT rows EQUAL 6)  # header + 1 grid run + 2 rrtstar runs + 2 crashed rrtconnect runs
+    message(FATAL_ERROR "runs.tsv has ${rows} lines, expected 6")
+  endif()
+  run(0 ${crash})
+  expect_out("2 experiments: 2 resumed, 0 run, 0 failed")
 
   run(2 bench ompl --scenarios tasks.yaml --planners nosuchplanner --output-dir out)
   expect_one_error_line("--planners" "nosuchplanner")
