@@ -10,8 +10,9 @@
 // seed, map and its content, query, task, git revision) reuses it instead of running again.
 // Output folder: logs/*.log (OMPL format, loaded by ompl_benchmark_statistics into
 // benchmark.db when the tool is installed), runs.tsv (every run's recomputed metrics),
-// summary_<map>.md (success %, median time, cost, length, relative to Theta*) and one PNG per
-// map with each planner's first path.
+// summary_<map>.md (success %, median time, cost, length, relative to Theta*), one PNG per
+// map with each planner's first path (paths_<map>.png) and one with each planner's median cost
+// relative to Theta* as a bar chart (costs_<map>.png).
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -46,6 +47,7 @@
 #include "terranav/core/text_hash.hpp"
 #include "terranav/planners/global/global_planner.hpp"
 #include "terranav/planners/global/ompl_adapter.hpp"
+#include "terranav/viz/bar_chart.hpp"
 #include "terranav/viz/map_figure.hpp"
 #include "terranav/viz/path_csv.hpp"
 
@@ -403,14 +405,62 @@ std::string fmt(double v, int precision = 3) {
   return o.str();
 }
 
-// Markdown summary of one map: per planner over all queries and runs; cost and length ratios
-// are medians over (query, run) of value / Theta*'s value on the same query.
-std::string summarise(const std::string& map_name, const std::vector<RunRow>& rows,
-                      const std::vector<std::string>& planner_order, const RunInfo& info,
-                      const BenchOmplOptions& o, int queries) {
+/// One planner's statistics on one map over all its queries and runs: a row of the summary
+/// table and a bar of the cost chart. Ratios are medians over (query, run) of value / Theta*'s
+/// value on the same query.
+struct PlannerStats {
+  std::string planner;
+  int runs = 0;
+  int successes = 0;  ///< exact solutions whose dense re-check passed
+  double median_time_s = NAN, median_first_s = NAN, median_cost = NAN, median_length_m = NAN;
+  double cost_ratio = NAN, length_ratio = NAN;
+  std::set<int> crashed_queries;  ///< queries where the planner killed its experiment's process
+  double successPercent() const { return 100.0 * successes / runs; }
+};
+
+// The statistics of each planner of `planner_order` that has runs on the map, in that order.
+std::vector<PlannerStats> plannerStats(const std::string& map_name, const std::vector<RunRow>& rows,
+                                       const std::vector<std::string>& planner_order) {
   std::map<int, const RunRow*> theta;
   for (const RunRow& r : rows)
     if (r.map == map_name && r.planner == "thetastar" && r.solved) theta[r.query] = &r;
+  std::vector<PlannerStats> out;
+  for (const std::string& planner : planner_order) {
+    PlannerStats s;
+    s.planner = planner;
+    std::vector<double> time, first, cost, length, cost_ratio, length_ratio;
+    for (const RunRow& r : rows) {
+      if (r.map != map_name || r.planner != planner) continue;
+      ++s.runs;
+      if (r.crashed) s.crashed_queries.insert(r.query);
+      if (std::isfinite(r.time_s)) time.push_back(r.time_s);
+      if (!(r.solved && r.valid)) continue;
+      ++s.successes;
+      if (std::isfinite(r.first_time_s)) first.push_back(r.first_time_s);
+      cost.push_back(r.cost);
+      length.push_back(r.length_m);
+      const auto t = theta.find(r.query);
+      if (t != theta.end()) {
+        cost_ratio.push_back(r.cost / t->second->cost);
+        length_ratio.push_back(r.length_m / t->second->length_m);
+      }
+    }
+    if (s.runs == 0) continue;
+    s.median_time_s = median(time);
+    s.median_first_s = median(first);
+    s.median_cost = median(cost);
+    s.median_length_m = median(length);
+    s.cost_ratio = median(cost_ratio);
+    s.length_ratio = median(length_ratio);
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+// Markdown summary of one map: per planner over all queries and runs (plannerStats).
+std::string summarise(const std::string& map_name, const std::vector<RunRow>& rows,
+                      const std::vector<std::string>& planner_order, const RunInfo& info,
+                      const BenchOmplOptions& o, int queries) {
   std::ostringstream md;
   md << "# OMPL benchmark: " << map_name << "\n\n"
      << info.markdown() << "- queries: " << queries << ", runs per sampling planner: " << o.runs
@@ -424,43 +474,42 @@ std::string summarise(const std::string& map_name, const std::vector<RunRow>& ro
         "| median length m | cost / Theta* | length / Theta* | within 5 % of Theta* cost |\n"
      << "|---|---|---|---|---|---|---|---|---|---|\n";
   std::string crash_notes;
-  for (const std::string& planner : planner_order) {
-    std::vector<double> time, first, cost, length, cost_ratio, length_ratio;
-    int n = 0, ok = 0;
-    std::set<int> crashed_queries;
-    std::string name = planner;
-    for (const RunRow& r : rows) {
-      if (r.map != map_name || r.planner != planner) continue;
-      ++n;
-      if (r.crashed) crashed_queries.insert(r.query);
-      if (std::isfinite(r.time_s)) time.push_back(r.time_s);
-      if (!(r.solved && r.valid)) continue;
-      ++ok;
-      if (std::isfinite(r.first_time_s)) first.push_back(r.first_time_s);
-      cost.push_back(r.cost);
-      length.push_back(r.length_m);
-      const auto t = theta.find(r.query);
-      if (t != theta.end()) {
-        cost_ratio.push_back(r.cost / t->second->cost);
-        length_ratio.push_back(r.length_m / t->second->length_m);
-      }
-    }
-    if (n == 0) continue;
-    const double cr = median(cost_ratio);
-    md << "| " << name << " | " << n << " | " << fmt(100.0 * ok / n, 0) << " | "
-       << fmt(median(time)) << " | " << fmt(median(first)) << " | " << fmt(median(cost)) << " | "
-       << fmt(median(length)) << " | " << fmt(cr) << " | " << fmt(median(length_ratio)) << " | "
-       << (std::isfinite(cr) ? (cr <= 1.05 ? "yes" : "no") : "-") << " |\n";
-    if (!crashed_queries.empty()) {
-      crash_notes += "- " + name + " killed the experiment process on quer" +
-                     (crashed_queries.size() == 1 ? "y" : "ies");
-      for (int q : crashed_queries) crash_notes += " " + std::to_string(q);
+  for (const PlannerStats& s : plannerStats(map_name, rows, planner_order)) {
+    const double cr = s.cost_ratio;
+    md << "| " << s.planner << " | " << s.runs << " | " << fmt(s.successPercent(), 0) << " | "
+       << fmt(s.median_time_s) << " | " << fmt(s.median_first_s) << " | " << fmt(s.median_cost)
+       << " | " << fmt(s.median_length_m) << " | " << fmt(cr) << " | " << fmt(s.length_ratio)
+       << " | " << (std::isfinite(cr) ? (cr <= 1.05 ? "yes" : "no") : "-") << " |\n";
+    if (!s.crashed_queries.empty()) {
+      crash_notes += "- " + s.planner + " killed the experiment process on quer" +
+                     (s.crashed_queries.size() == 1 ? "y" : "ies");
+      for (int q : s.crashed_queries) crash_notes += " " + std::to_string(q);
       crash_notes +=
           " (its runs there count as failures; the other planners ran again without it)\n";
     }
   }
   if (!crash_notes.empty()) md << "\nCrashes:\n" << crash_notes;
   return md.str();
+}
+
+// Bar chart of one map: per planner (the summary's order) its median cost / Theta*'s, the
+// summary's "cost / Theta*" column, with its success rate and median time beside the bar.
+viz::BarChartSpec costChart(const std::string& map_name, const std::vector<RunRow>& rows,
+                            const std::vector<std::string>& planner_order,
+                            const BenchOmplOptions& o) {
+  viz::BarChartSpec chart;
+  chart.title = map_name + ": path cost relative to Theta* (median over queries and runs; " +
+                toText(o.time_limit_s) + " s)";
+  chart.value_label = "cost / Theta* cost";
+  chart.axis_min = 0.95;
+  chart.reference_lines = {1.0, 1.05};
+  for (const PlannerStats& s : plannerStats(map_name, rows, planner_order)) {
+    std::string note = fmt(s.successPercent(), 0) + " % solved";
+    if (std::isfinite(s.median_time_s)) note += ", median " + fmt(s.median_time_s) + " s";
+    if (!s.crashed_queries.empty()) note += ", crashed";
+    chart.rows.push_back({s.planner, s.cost_ratio, note});
+  }
+  return chart;
 }
 
 void runBenchOmpl(const BenchOmplOptions& o_in) {
@@ -616,6 +665,13 @@ void runBenchOmpl(const BenchOmplOptions& o_in) {
     writeFileAtomically(o.output_dir + "/summary_" + m + ".md",
                         summarise(m, rows, order, info, o, o.queries));
     std::cout << "wrote " << o.output_dir << "/summary_" << m << ".md" << std::endl;
+  }
+  for (const std::string& m : map_names) {
+    const viz::BarChartSpec chart = costChart(m, rows, order, o);
+    if (chart.rows.empty()) continue;  // no planner has runs on this map
+    const std::string file = o.output_dir + "/costs_" + m + ".png";
+    viz::writeBarChartPng(chart, file);
+    std::cout << "wrote " << file << std::endl;
   }
   // SQLite database for Planner Arena, when OMPL's script is installed.
   if (std::system("command -v ompl_benchmark_statistics > /dev/null 2>&1") == 0) {

@@ -360,6 +360,7 @@ elseif(CASE STREQUAL "bench_ompl")
       message(FATAL_ERROR "summary_blocktasks.md has no row for ${planner}:\n${summary}")
     endif()
   endforeach()
+  expect_png("${WORK_DIR}/out/costs_blocktasks.png" 2000)
   count_lines("${WORK_DIR}/out/runs.tsv" rows)
   if(NOT rows EQUAL 4)  # header + 1 grid run + 2 sampling runs
     message(FATAL_ERROR "runs.tsv has ${rows} lines, expected 4")
