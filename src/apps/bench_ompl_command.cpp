@@ -512,6 +512,13 @@ viz::BarChartSpec costChart(const std::string& map_name, const std::vector<RunRo
   return chart;
 }
 
+// A word for /bin/sh: single-quoted, with embedded single quotes closed and escaped.
+std::string shellQuoted(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
 void runBenchOmpl(const BenchOmplOptions& o_in) {
   BenchOmplOptions o = o_in;
   TERRANAV_REQUIRE(o.runs > 0, "bench ompl", "--runs", "must be positive", toText(o.runs));
@@ -603,6 +610,7 @@ void runBenchOmpl(const BenchOmplOptions& o_in) {
 
   std::vector<RunRow> rows;
   int resumed = 0, ran = 0, failed = 0;
+  std::vector<std::string> logs;  // of this call's experiments (older ones may lie beside them)
   for (size_t k = 0; k < experiments.size(); ++k) {
     const Experiment& e = experiments[k];
     std::optional<std::vector<RunRow>> got;
@@ -620,6 +628,7 @@ void runBenchOmpl(const BenchOmplOptions& o_in) {
       continue;
     }
     for (RunRow& r : *got) rows.push_back(std::move(r));
+    logs.push_back(e.log_file);
   }
   std::cout << experiments.size() << " experiments: " << resumed << " resumed, " << ran << " run, "
             << failed << " failed" << std::endl;
@@ -674,11 +683,13 @@ void runBenchOmpl(const BenchOmplOptions& o_in) {
     std::cout << "wrote " << file << std::endl;
   }
   // SQLite database for Planner Arena, when OMPL's script is installed.
-  if (std::system("command -v ompl_benchmark_statistics > /dev/null 2>&1") == 0) {
+  if (!logs.empty() && std::system("command -v ompl_benchmark_statistics > /dev/null 2>&1") == 0) {
     const std::string db = o.output_dir + "/benchmark.db";
     std::filesystem::remove(db);
-    const std::string cmd = "ompl_benchmark_statistics " + o.output_dir + "/logs/*.log -d " + db +
-                            " > " + o.output_dir + "/ompl_benchmark_statistics.txt 2>&1";
+    std::string cmd = "ompl_benchmark_statistics";
+    for (const std::string& log : logs) cmd += " " + shellQuoted(log);
+    cmd += " -d " + shellQuoted(db) + " > " +
+           shellQuoted(o.output_dir + "/ompl_benchmark_statistics.txt") + " 2>&1";
     const int rc = std::system(cmd.c_str());
     std::cout << (rc == 0 ? "wrote " + db
                           : "ompl_benchmark_statistics failed; see " + o.output_dir +

@@ -5,6 +5,7 @@
 
 #include <cairo.h>
 
+#include "cairo_bytes.hpp"
 #include "terranav/core/atomic_file.hpp"
 #include "terranav/core/error.hpp"
 
@@ -77,11 +78,6 @@ struct Plan {
   std::vector<double> note_x;
   std::vector<bool> note_inside;  // drawn in white inside the bar's end
 };
-
-cairo_status_t appendBytes(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
 
 void validate(const BarChartSpec& spec) {
   TERRANAV_REQUIRE(!spec.rows.empty(), "bar chart", "rows", "must hold at least one row", "0 rows");
@@ -349,12 +345,7 @@ std::string encodeBarChartPng(const BarChartSpec& spec) {
   cairo_t* cr = cairo_create(image);
   draw(spec, plan, cr);
   cairo_destroy(cr);
-  std::string bytes;
-  const cairo_status_t status = cairo_surface_write_to_png_stream(image, appendBytes, &bytes);
-  cairo_surface_destroy(image);
-  TERRANAV_REQUIRE(status == CAIRO_STATUS_SUCCESS, "bar chart", "png", "PNG encoding failed",
-                   cairo_status_to_string(status));
-  return bytes;
+  return encodePngAndDestroy(image, "bar chart");
 }
 
 void writeBarChartPng(const BarChartSpec& spec, const std::string& path) {

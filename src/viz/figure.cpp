@@ -11,6 +11,7 @@
 #include <cairo-svg.h>
 #include <cairo.h>
 
+#include "cairo_bytes.hpp"
 #include "terranav/core/atomic_file.hpp"
 #include "terranav/core/error.hpp"
 
@@ -31,11 +32,6 @@ std::uint32_t packPremultiplied(const Rgba& c) {
   };
   const auto a = static_cast<std::uint32_t>(std::lround(std::clamp(c.a, 0.0, 1.0) * 255.0));
   return (a << 24) | (channel(c.r) << 16) | (channel(c.g) << 8) | channel(c.b);
-}
-
-cairo_status_t appendToString(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
 }
 
 struct LegendEntry {
@@ -643,12 +639,7 @@ std::string Figure::encodePng() {
   cairo_set_source_surface(cr, impl_->surface, 0.0, 0.0);
   cairo_paint(cr);
   cairo_destroy(cr);
-  std::string bytes;
-  const cairo_status_t status = cairo_surface_write_to_png_stream(image, appendToString, &bytes);
-  cairo_surface_destroy(image);
-  TERRANAV_REQUIRE(status == CAIRO_STATUS_SUCCESS, "figure", "png", "PNG encoding failed",
-                   cairo_status_to_string(status));
-  return bytes;
+  return encodePngAndDestroy(image, "figure");
 }
 
 std::string Figure::encodeVector(const std::string& format) {
