@@ -578,7 +578,7 @@ void runBenchOmpl(const BenchOmplOptions& o_in) {
   std::vector<std::unique_ptr<BenchMap>> maps;
   for (const std::string& file : o.scenarios) {
     auto m = std::make_unique<BenchMap>();
-    m->scenario = loadInput(file, o.authors_data);
+    m->scenario = loadInput(file, o.authors_data, "--scenarios");
     m->name = displayName(m->scenario, file);
     PlanningSetup setup;
     if (!m->scenario.robot_file.empty()) setup.robot = loadRobotParams(m->scenario.robot_file);

@@ -24,11 +24,12 @@ CLI::Option* addAuthorsDataOption(CLI::App& command, std::string& dir) {
       ->type_name("DIR");
 }
 
-Scenario loadInput(const std::string& path, const std::string& authors_data_dir) {
+Scenario loadInput(const std::string& path, const std::string& authors_data_dir,
+                   const std::string& option) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  TERRANAV_REQUIRE(fs::exists(path, ec), path, "MAP_OR_SCENARIO", "file not found", path);
-  TERRANAV_REQUIRE(!fs::is_directory(path, ec), path, "MAP_OR_SCENARIO",
+  TERRANAV_REQUIRE(fs::exists(path, ec), path, option, "file not found", path);
+  TERRANAV_REQUIRE(!fs::is_directory(path, ec), path, option,
                    "is a folder; expected a scenario or map file", path);
   ScenarioContext context;
   context.authors_data_dir = authors_data_dir;

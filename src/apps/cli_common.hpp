@@ -21,8 +21,10 @@ CLI::Option* addInputArgument(CLI::App& command, std::string& path);
 /// Adds --authors-data DIR, defaulting to defaultAuthorsDataDir() (may be empty).
 CLI::Option* addAuthorsDataOption(CLI::App& command, std::string& dir);
 
-/// Loads a scenario or a bare map; throws InputError naming the file when it is missing.
-Scenario loadInput(const std::string& path, const std::string& authors_data_dir);
+/// Loads a scenario or a bare map; throws InputError naming the file and the option it came
+/// from when it is missing.
+Scenario loadInput(const std::string& path, const std::string& authors_data_dir,
+                   const std::string& option = "MAP_OR_SCENARIO");
 
 /// A display name for a loaded input: the scenario name, else the file name without folder.
 std::string displayName(const Scenario& scenario, const std::string& path);

@@ -421,6 +421,8 @@ elseif(CASE STREQUAL "bench_ompl")
   run(0 ${crash})
   expect_out("2 experiments: 2 resumed, 0 run, 0 failed")
 
+  run(2 bench ompl --scenarios missing.yaml --output-dir out)
+  expect_one_error_line("missing.yaml" "--scenarios" "file not found")
   run(2 bench ompl --scenarios tasks.yaml --planners nosuchplanner --output-dir out)
   expect_one_error_line("--planners" "nosuchplanner")
   run(2 bench ompl --scenarios tasks.yaml --runs 0 --output-dir out)
