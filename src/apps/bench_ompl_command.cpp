@@ -258,9 +258,7 @@ void runExperiment(const Experiment& e, const BenchOmplOptions& o) {
   bench.setPreRunEvent([&e, first_time, run_start, run_index](const ob::PlannerPtr& planner) {
     std::ofstream(e.running_file, std::ios::trunc)
         << planner->getName() << '\t' << (*run_index)[planner->getName()] << '\n';
-    // Fault injection for the tests of the crash handling: abort in this planner's first run.
-    const char* abort_in = std::getenv("TERRANAV_BENCH_ABORT_IN");
-    if (abort_in && planner->getName() == abort_in) std::abort();
+    abortIfRequestedFor(planner->getName());
     *first_time = NAN;
     *run_start = std::chrono::steady_clock::now();
   });

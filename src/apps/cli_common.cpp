@@ -1,5 +1,6 @@
 #include "cli_common.hpp"
 
+#include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -62,6 +63,11 @@ void printError(const std::string& message) {
   std::cerr << "terranav: " << oneLine(message) << std::endl;
 }
 
+void abortIfRequestedFor(const std::string& planner) {
+  const char* name = std::getenv("TERRANAV_ABORT_IN_PLANNER");
+  if (name && planner == name) std::abort();
+}
+
 int runApp(CLI::App& app, int argc, char** argv) {
   // CLI11 reports a mistyped subcommand as "a subcommand is required"; name it instead.
   if (argc > 1 && argv[1][0] != '-') {
@@ -87,6 +93,9 @@ int runApp(CLI::App& app, int argc, char** argv) {
   } catch (const InputError& e) {
     printError(e.what());
     return kExitInputError;
+  } catch (const RunFailure& e) {
+    printError(e.what());
+    return kExitRunFailure;
   } catch (const std::exception& e) {
     printError(e.what());
     return kExitInputError;

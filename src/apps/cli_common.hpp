@@ -1,9 +1,11 @@
 #pragma once
 // Helpers shared by the subcommands: common options, input loading, the error policy
-// (one line "terranav: <message>" on stderr, exit code 2) and progress printing.
+// (one line "terranav: <message>" on stderr, exit code 2 for bad input, 1 for a component that
+// failed at run time) and progress printing.
 
 #include <chrono>
 #include <iosfwd>
+#include <stdexcept>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -14,6 +16,13 @@ namespace terranav::apps {
 
 /// Exit code for bad input, bad options and failed file operations.
 constexpr int kExitInputError = 2;
+/// Exit code when a component failed at run time (e.g. a planner crashed), see RunFailure.
+constexpr int kExitRunFailure = 1;
+
+/// A run-time failure that is not the input's fault; runApp prints it and exits with 1.
+struct RunFailure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 /// Adds the positional MAP_OR_SCENARIO argument (a .yaml scenario or a .xml/.asc/.png map).
 CLI::Option* addInputArgument(CLI::App& command, std::string& path);
@@ -34,6 +43,10 @@ std::string oneLine(const std::string& message);
 
 /// Prints "terranav: <message>" as one line on stderr.
 void printError(const std::string& message);
+
+/// Fault injection for the tests of the crash handling in `plan` and `bench ompl`: aborts the
+/// process when $TERRANAV_ABORT_IN_PLANNER names this planner.
+void abortIfRequestedFor(const std::string& planner);
 
 /// Parses and runs the app with the error policy above; returns the process exit code.
 int runApp(CLI::App& app, int argc, char** argv);

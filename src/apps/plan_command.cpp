@@ -1,7 +1,12 @@
 // terranav plan: one global planning query with any registered planner (grid A*/Theta* or an
 // OMPL planner), printed (status, length, cost, time, min clearance, max slope) and rendered.
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -61,6 +66,87 @@ Pose2 parsePose(const std::string& text, const char* option, bool& yaw_given) {
   return {v[0], v[1], yaw_given ? v[2] : 0.0};
 }
 
+// The result travels from the planning child to the parent as text: a header line, then the
+// poses; doubles with 17 digits, so the parent prints and writes what the child computed.
+std::string serialize(const PlanResult& r) {
+  std::ostringstream out;
+  out << std::setprecision(17) << static_cast<int>(r.status) << ' ' << r.time_s << ' '
+      << r.metrics.valid << ' ' << static_cast<int>(r.metrics.first_fault) << ' '
+      << r.metrics.length_m << ' ' << r.metrics.cost << ' ' << r.metrics.min_clearance_m << ' '
+      << r.metrics.max_slope_rad << ' ' << r.start.x << ' ' << r.start.y << ' ' << r.start.yaw
+      << ' ' << r.goal.x << ' ' << r.goal.y << ' ' << r.goal.yaw << ' ' << r.path.size() << '\n';
+  for (const Pose2& p : r.path) out << p.x << ' ' << p.y << ' ' << p.yaw << '\n';
+  return out.str();
+}
+
+PlanResult deserialize(const std::string& text, const std::string& planner) {
+  std::istringstream in(text);
+  PlanResult r;
+  r.planner = planner;
+  int status = 0, fault = 0;
+  std::size_t poses = 0;
+  in >> status >> r.time_s >> r.metrics.valid >> fault >> r.metrics.length_m >> r.metrics.cost >>
+      r.metrics.min_clearance_m >> r.metrics.max_slope_rad >> r.start.x >> r.start.y >>
+      r.start.yaw >> r.goal.x >> r.goal.y >> r.goal.yaw >> poses;
+  r.status = static_cast<PlanStatus>(status);
+  r.metrics.first_fault = static_cast<PoseFault>(fault);
+  for (std::size_t i = 0; i < poses; ++i) {
+    Pose2 p;
+    in >> p.x >> p.y >> p.yaw;
+    r.path.push_back(p);
+  }
+  if (!in) throw RunFailure("plan: the planning process returned an unreadable result");
+  return r;
+}
+
+// OMPL 1.5.2 planners can abort (AIT*'s assertions) or crash (ABIT*'s pruning bug); planning in
+// a forked child turns that into one error line instead of a dead command.
+PlanResult planInChildProcess(const TerrainPlanningContext& context, const PlanRequest& request) {
+  int fds[2];
+  if (pipe(fds) != 0) throw RunFailure("plan: cannot create a pipe for the planning process");
+  std::cout.flush();
+  const pid_t pid = fork();
+  if (pid < 0) throw RunFailure("plan: cannot start the planning process");
+  if (pid == 0) {
+    close(fds[0]);
+    std::string message;
+    try {
+      abortIfRequestedFor(request.planner);
+      message = "R" + serialize(planPath(context, request));
+    } catch (const InputError& e) {
+      message = "E" + oneLine(e.what());
+    } catch (const std::exception& e) {
+      message = "F" + oneLine(e.what());
+    }
+    const char* data = message.data();
+    std::size_t left = message.size();
+    while (left > 0) {
+      const ssize_t n = write(fds[1], data, left);
+      if (n <= 0) _exit(3);
+      data += n;
+      left -= static_cast<std::size_t>(n);
+    }
+    _exit(0);
+  }
+  close(fds[1]);
+  std::string message;
+  char buf[4096];
+  for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) > 0;)
+    message.append(buf, static_cast<std::size_t>(n));
+  close(fds[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (WIFSIGNALED(status))
+    throw RunFailure("plan: planner " + request.planner + " crashed inside OMPL (" +
+                     strsignal(WTERMSIG(status)) + "); try another --seed or planner");
+  if (message.empty() || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw RunFailure("plan: the planning process ended without a result");
+  // An error in the child (a bad planner parameter, say) is the same error here.
+  if (message[0] == 'E') throw InputError(message.substr(1));
+  if (message[0] == 'F') throw RunFailure(message.substr(1));
+  return deserialize(message.substr(1), request.planner);
+}
+
 void runPlan(const PlanCommandOptions& o) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   setOmplSeed(o.seed);
@@ -106,7 +192,7 @@ void runPlan(const PlanCommandOptions& o) {
       if (all_params->has(name))
         applyPlannerParams(*makePlanner(name, si, context), all_params->child(name));
   }
-  const PlanResult r = planPath(context, request);
+  const PlanResult r = planInChildProcess(context, request);
   // An unusable start or goal is bad input for the command (exit 2), not a planning outcome.
   if (r.status == PlanStatus::kInvalidStart || r.status == PlanStatus::kInvalidGoal) {
     const bool start = r.status == PlanStatus::kInvalidStart;

@@ -326,6 +326,11 @@ elseif(CASE STREQUAL "plan")
   expect_one_error_line("block.yaml" "--goal" "2,1.5")
   run(2 plan block.yaml --planner nosuchplanner --start 0.5,1.5 --goal 3.5,1.5)
   expect_one_error_line("nosuchplanner")
+  # A planner that kills its process (OMPL 1.5.2's AIT* and ABIT* can) is one error line, exit 1.
+  set(RUN_PREFIX "${CMAKE_COMMAND}" -E env TERRANAV_ABORT_IN_PLANNER=rrtstar)
+  run(1 plan block.yaml --planner rrtstar --start 0.5,1.5 --goal 3.5,1.5)
+  unset(RUN_PREFIX)
+  expect_one_error_line("rrtstar" "crashed")
 
 elseif(CASE STREQUAL "bench_ompl")
   # One map, one query, one grid and one sampling planner: two experiments, 1 + 2 runs.
@@ -400,10 +405,10 @@ elseif(CASE STREQUAL "bench_ompl")
   endif()
 
   # A planner that kills its experiment's process: the others run again without it, and its
-  # runs are kept as crashed (TERRANAV_BENCH_ABORT_IN makes the named planner abort).
+  # runs are kept as crashed (TERRANAV_ABORT_IN_PLANNER makes the named planner abort).
   set(crash bench ompl --scenarios tasks.yaml --planners thetastar,rrtconnect,rrtstar --queries 1
       --runs 2 --time-limit 0.2 --output-dir crash)
-  set(RUN_PREFIX "${CMAKE_COMMAND}" -E env TERRANAV_BENCH_ABORT_IN=rrtconnect)
+  set(RUN_PREFIX "${CMAKE_COMMAND}" -E env TERRANAV_ABORT_IN_PLANNER=rrtconnect)
   run(0 ${crash})
   unset(RUN_PREFIX)
   expect_out("failed (killed by signal 6 in rrtconnect, run 0); running the other 1 planners "
