@@ -4,7 +4,9 @@
 // process runs two benchmarks (grid planners once: they are deterministic; sampling planners
 // --runs times) and writes OMPL .log files; the forks all start from the same OMPL seed state
 // (ompl::RNG::setSeed once in the parent, before any planner exists), so results do not depend
-// on the order of experiments, and a planner crash loses one experiment, not the run.
+// on the order of experiments. The planner and run in progress are recorded, so when a planner
+// kills its process it is named, dropped from that experiment and counted as crashed, and the
+// other planners run again.
 // Resume: a finished experiment leaves .runs/<experiment>_<fingerprint>.tsv (its rows, written
 // after its log); a later call with the same fingerprint (planners, runs, time limit, objective,
 // seed, map and its content, query, task, git revision) reuses it instead of running again.
@@ -13,9 +15,6 @@
 // summary_<map>.md (success %, median time, cost, length, relative to Theta*), one PNG per
 // map with each planner's first path (paths_<map>.png) and one with each planner's median cost
 // relative to Theta* as a bar chart (costs_<map>.png).
-
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -45,6 +44,7 @@
 #include "terranav/core/error.hpp"
 #include "terranav/core/run_info.hpp"
 #include "terranav/core/text_hash.hpp"
+#include "terranav/core/text_io.hpp"
 #include "terranav/planners/global/global_planner.hpp"
 #include "terranav/planners/global/ompl_adapter.hpp"
 #include "terranav/viz/bar_chart.hpp"
@@ -318,27 +318,6 @@ void forgetExperiment(const Experiment& e, const BenchOmplOptions& o) {
   for (const auto& p : e.planners) fs::remove(pathCsvFile(o, e.map->name, e.query, p), ec);
 }
 
-// Runs one experiment in a forked process; "" when it exited with code 0, else how it ended.
-std::string runForked(const Experiment& e, const BenchOmplOptions& o) {
-  std::cout.flush();
-  const pid_t pid = fork();
-  if (pid == 0) {
-    try {
-      runExperiment(e, o);
-    } catch (const std::exception& ex) {
-      std::cerr << "terranav: " << oneLine(ex.what()) << "\n";
-      _exit(3);
-    }
-    _exit(0);
-  }
-  int status = 0;
-  if (pid < 0) return "fork failed";
-  if (waitpid(pid, &status, 0) != pid) return "lost its process";
-  if (WIFSIGNALED(status)) return "killed by signal " + std::to_string(WTERMSIG(status));
-  if (WEXITSTATUS(status) != 0) return "exit code " + std::to_string(WEXITSTATUS(status));
-  return "";
-}
-
 // Runs an experiment in forked processes. When a process dies inside one planner's run (an
 // OMPL assertion or crash), that planner is dropped, its runs are recorded as crashed, and the
 // others run again; the rows file then holds both. nullopt when nothing could be kept.
@@ -348,7 +327,11 @@ std::optional<std::vector<RunRow>> runExperimentForked(const Experiment& e,
   std::vector<std::string> crashed;
   for (;;) {
     forgetExperiment(e, o);
-    std::string failure = runForked(attempt, o), planner, run;
+    std::string failure = runInChildProcess([&] {
+                            runExperiment(attempt, o);
+                            return std::string();
+                          }).failure;
+    std::string planner, run;
     if (!failure.empty()) {
       std::ifstream running(e.running_file);
       if (std::getline(running, planner, '\t') && std::getline(running, run))
@@ -456,12 +439,11 @@ std::vector<PlannerStats> plannerStats(const std::string& map_name, const std::v
 }
 
 // Markdown summary of one map: per planner over all queries and runs (plannerStats).
-std::string summarise(const std::string& map_name, const std::vector<RunRow>& rows,
-                      const std::vector<std::string>& planner_order, const RunInfo& info,
-                      const BenchOmplOptions& o, int queries) {
+std::string summarise(const std::string& map_name, const std::vector<PlannerStats>& stats,
+                      const RunInfo& info, const BenchOmplOptions& o) {
   std::ostringstream md;
   md << "# OMPL benchmark: " << map_name << "\n\n"
-     << info.markdown() << "- queries: " << queries << ", runs per sampling planner: " << o.runs
+     << info.markdown() << "- queries: " << o.queries << ", runs per sampling planner: " << o.runs
      << " (grid planners: 1, deterministic), time limit " << o.time_limit_s
      << " s, objective: " << o.objective << "\n\n"
      << "Cost = integral of (1 + terrain cost) per metre along the path, recomputed for every "
@@ -472,7 +454,7 @@ std::string summarise(const std::string& map_name, const std::vector<RunRow>& ro
         "| median length m | cost / Theta* | length / Theta* | within 5 % of Theta* cost |\n"
      << "|---|---|---|---|---|---|---|---|---|---|\n";
   std::string crash_notes;
-  for (const PlannerStats& s : plannerStats(map_name, rows, planner_order)) {
+  for (const PlannerStats& s : stats) {
     const double cr = s.cost_ratio;
     md << "| " << s.planner << " | " << s.runs << " | " << fmt(s.successPercent(), 0) << " | "
        << fmt(s.median_time_s) << " | " << fmt(s.median_first_s) << " | " << fmt(s.median_cost)
@@ -492,8 +474,7 @@ std::string summarise(const std::string& map_name, const std::vector<RunRow>& ro
 
 // Bar chart of one map: per planner (the summary's order) its median cost / Theta*'s, the
 // summary's "cost / Theta*" column, with its success rate and median time beside the bar.
-viz::BarChartSpec costChart(const std::string& map_name, const std::vector<RunRow>& rows,
-                            const std::vector<std::string>& planner_order,
+viz::BarChartSpec costChart(const std::string& map_name, const std::vector<PlannerStats>& stats,
                             const BenchOmplOptions& o) {
   viz::BarChartSpec chart;
   chart.title = map_name + ": path cost relative to Theta* (median over queries and runs; " +
@@ -501,7 +482,7 @@ viz::BarChartSpec costChart(const std::string& map_name, const std::vector<RunRo
   chart.value_label = "cost / Theta* cost";
   chart.axis_min = 0.95;
   chart.reference_lines = {1.0, 1.05};
-  for (const PlannerStats& s : plannerStats(map_name, rows, planner_order)) {
+  for (const PlannerStats& s : stats) {
     std::string note = fmt(s.successPercent(), 0) + " % solved";
     if (std::isfinite(s.median_time_s)) note += ", median " + fmt(s.median_time_s) + " s";
     if (!s.crashed_queries.empty()) note += ", crashed";
@@ -555,11 +536,7 @@ void runBenchOmpl(const BenchOmplOptions& o_in) {
                                    std::to_string(o.seed),
                                    "--output-dir",
                                    o.output_dir};
-  if (!o_in.planners.empty()) {
-    std::string list;
-    for (const auto& p : o.planners) list += (list.empty() ? "" : ",") + p;
-    args.insert(args.end(), {"--planners", list});
-  }
+  if (!o_in.planners.empty()) args.insert(args.end(), {"--planners", io::joined(o.planners, ",")});
   args.push_back("--scenarios");
   for (const auto& s : o.scenarios) args.push_back(s);
   std::vector<const char*> argv;
@@ -667,17 +644,13 @@ void runBenchOmpl(const BenchOmplOptions& o_in) {
       "min_clearance_m\tmax_slope_rad\tcrashed\n";
   for (const RunRow& r : rows) tsv += tsvLine(r) + "\n";
   writeFileAtomically(o.output_dir + "/runs.tsv", tsv);
-  const std::vector<std::string>& order = o.planners;
   for (const std::string& m : map_names) {
-    writeFileAtomically(o.output_dir + "/summary_" + m + ".md",
-                        summarise(m, rows, order, info, o, o.queries));
+    const std::vector<PlannerStats> stats = plannerStats(m, rows, o.planners);
+    writeFileAtomically(o.output_dir + "/summary_" + m + ".md", summarise(m, stats, info, o));
     std::cout << "wrote " << o.output_dir << "/summary_" << m << ".md" << std::endl;
-  }
-  for (const std::string& m : map_names) {
-    const viz::BarChartSpec chart = costChart(m, rows, order, o);
-    if (chart.rows.empty()) continue;  // no planner has runs on this map
+    if (stats.empty()) continue;  // no planner has runs on this map: no chart
     const std::string file = o.output_dir + "/costs_" + m + ".png";
-    viz::writeBarChartPng(chart, file);
+    viz::writeBarChartPng(costChart(m, stats, o), file);
     std::cout << "wrote " << file << std::endl;
   }
   // SQLite database for Planner Arena, when OMPL's script is installed.

@@ -11,17 +11,12 @@
 #include "commands.hpp"
 #include "terranav/core/error.hpp"
 #include "terranav/core/run_info.hpp"
+#include "terranav/core/text_io.hpp"
 #include "terranav/navigation/table1.hpp"
 
 namespace terranav::apps {
 
 namespace {
-
-std::string joined(const std::vector<std::string>& items) {
-  std::string out;
-  for (const auto& s : items) out += (out.empty() ? "" : ",") + s;
-  return out;
-}
 
 const char* compiledFlags() {
 #if defined(__AVX2__)
@@ -52,12 +47,13 @@ void addBenchTable1Command(CLI::App& app) {
   CLI::App* cmd = benchGroup(app)->add_subcommand(
       "table1", "Reproduce the paper's Table 1: MPPI SR/ST on the authors' and procedural maps");
   addAuthorsDataOption(*cmd, state->options.authors_data_dir);
-  cmd->add_option(
-         "--maps", state->options.maps,
-         "Map ids, comma separated: " + joined(table1MapIds()) + " (default: all available)")
+  cmd->add_option("--maps", state->options.maps,
+                  "Map ids, comma separated: " + io::joined(table1MapIds(), ",") +
+                      " (default: all available)")
       ->delimiter(',');
-  cmd->add_option("--methods", state->options.methods,
-                  "Method ids, comma separated: " + joined(table1MethodIds()) + " (default: all)")
+  cmd->add_option(
+         "--methods", state->options.methods,
+         "Method ids, comma separated: " + io::joined(table1MethodIds(), ",") + " (default: all)")
       ->delimiter(',');
   cmd->add_option("--tasks", state->options.tasks, "Run only the first N tasks of each map");
   cmd->add_option("--threads", state->options.threads, "Worker threads (default: all cores)");
@@ -73,8 +69,8 @@ void addBenchTable1Command(CLI::App& app) {
     o.figures = !state->no_figures;
     // The canonical command line of this run, for the table's header.
     std::vector<std::string> args = {"terranav", "bench", "table1"};
-    if (!o.maps.empty()) args.insert(args.end(), {"--maps", joined(o.maps)});
-    if (!o.methods.empty()) args.insert(args.end(), {"--methods", joined(o.methods)});
+    if (!o.maps.empty()) args.insert(args.end(), {"--maps", io::joined(o.maps, ",")});
+    if (!o.methods.empty()) args.insert(args.end(), {"--methods", io::joined(o.methods, ",")});
     if (o.tasks > 0) args.insert(args.end(), {"--tasks", std::to_string(o.tasks)});
     args.insert(args.end(), {"--seed", std::to_string(o.seed), "--output", o.output_dir});
     std::vector<const char*> argv;

@@ -1,5 +1,8 @@
 #include "cli_common.hpp"
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <iomanip>
@@ -61,6 +64,53 @@ std::string oneLine(const std::string& message) {
 
 void printError(const std::string& message) {
   std::cerr << "terranav: " << oneLine(message) << std::endl;
+}
+
+ChildOutcome runInChildProcess(const std::function<std::string()>& work) {
+  ChildOutcome outcome;
+  int fds[2];
+  if (pipe(fds) != 0) {
+    outcome.failure = "cannot create a pipe";
+    return outcome;
+  }
+  std::cout.flush();
+  std::cerr.flush();
+  const pid_t pid = fork();
+  if (pid < 0) {
+    close(fds[0]);
+    close(fds[1]);
+    outcome.failure = "fork failed";
+    return outcome;
+  }
+  if (pid == 0) {
+    close(fds[0]);
+    std::string text;
+    try {
+      text = work();
+    } catch (const std::exception& e) {
+      printError(oneLine(e.what()));
+      _exit(3);
+    }
+    for (std::size_t sent = 0; sent < text.size();) {
+      const ssize_t n = write(fds[1], text.data() + sent, text.size() - sent);
+      if (n <= 0) _exit(4);
+      sent += static_cast<std::size_t>(n);
+    }
+    _exit(0);
+  }
+  close(fds[1]);
+  char buf[4096];
+  for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) > 0;)
+    outcome.output.append(buf, static_cast<std::size_t>(n));
+  close(fds[0]);
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid)
+    outcome.failure = "lost its process";
+  else if (WIFSIGNALED(status))
+    outcome.failure = "killed by signal " + std::to_string(WTERMSIG(status));
+  else if (WEXITSTATUS(status) != 0)
+    outcome.failure = "exit code " + std::to_string(WEXITSTATUS(status));
+  return outcome;
 }
 
 void abortIfRequestedFor(const std::string& planner) {

@@ -4,6 +4,7 @@
 // failed at run time) and progress printing.
 
 #include <chrono>
+#include <functional>
 #include <iosfwd>
 #include <stdexcept>
 #include <string>
@@ -43,6 +44,17 @@ std::string oneLine(const std::string& message);
 
 /// Prints "terranav: <message>" as one line on stderr.
 void printError(const std::string& message);
+
+/// How a function run in a forked child process ended.
+struct ChildOutcome {
+  std::string output;   ///< what the function returned (complete only when failure is empty)
+  std::string failure;  ///< "" after a normal end, else "killed by signal N" or "exit code N"
+};
+
+/// Runs `work` in a forked child and returns its result text through a pipe, so that a crash
+/// of a library it calls (OMPL's planners can abort or segfault) ends only the child. An
+/// exception escaping `work` is printed as one error line by the child, which exits with 3.
+ChildOutcome runInChildProcess(const std::function<std::string()>& work);
 
 /// Fault injection for the tests of the crash handling in `plan` and `bench ompl`: aborts the
 /// process when $TERRANAV_ABORT_IN_PLANNER names this planner.

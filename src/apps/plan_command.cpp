@@ -1,12 +1,7 @@
 // terranav plan: one global planning query with any registered planner (grid A*/Theta* or an
 // OMPL planner), printed (status, length, cost, time, min clearance, max slope) and rendered.
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cmath>
-#include <csignal>
-#include <cstring>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -19,6 +14,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "terranav/core/error.hpp"
+#include "terranav/core/text_io.hpp"
 #include "terranav/core/yaml_config.hpp"
 #include "terranav/planners/global/global_planner.hpp"
 #include "terranav/planners/global/ompl_adapter.hpp"
@@ -49,14 +45,8 @@ Pose2 parsePose(const std::string& text, const char* option, bool& yaw_given) {
   std::stringstream ss(text);
   std::string item;
   while (std::getline(ss, item, ',')) {
-    std::size_t used = 0;
     double d = 0.0;
-    try {
-      d = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    TERRANAV_REQUIRE(used == item.size() && used > 0 && std::isfinite(d), "plan", option,
+    TERRANAV_REQUIRE(io::parseNumber(item, d), "plan", option,
                      "expected x,y or x,y,yaw (numbers in metres and radians)", text);
     v.push_back(d);
   }
@@ -102,45 +92,22 @@ PlanResult deserialize(const std::string& text, const std::string& planner) {
 // OMPL 1.5.2 planners can abort (AIT*'s assertions) or crash (ABIT*'s pruning bug); planning in
 // a forked child turns that into one error line instead of a dead command.
 PlanResult planInChildProcess(const TerrainPlanningContext& context, const PlanRequest& request) {
-  int fds[2];
-  if (pipe(fds) != 0) throw RunFailure("plan: cannot create a pipe for the planning process");
-  std::cout.flush();
-  const pid_t pid = fork();
-  if (pid < 0) throw RunFailure("plan: cannot start the planning process");
-  if (pid == 0) {
-    close(fds[0]);
-    std::string message;
+  const ChildOutcome outcome = runInChildProcess([&]() -> std::string {
     try {
       abortIfRequestedFor(request.planner);
-      message = "R" + serialize(planPath(context, request));
+      return "R" + serialize(planPath(context, request));
     } catch (const InputError& e) {
-      message = "E" + oneLine(e.what());
+      return "E" + oneLine(e.what());
     } catch (const std::exception& e) {
-      message = "F" + oneLine(e.what());
+      return "F" + oneLine(e.what());
     }
-    const char* data = message.data();
-    std::size_t left = message.size();
-    while (left > 0) {
-      const ssize_t n = write(fds[1], data, left);
-      if (n <= 0) _exit(3);
-      data += n;
-      left -= static_cast<std::size_t>(n);
-    }
-    _exit(0);
-  }
-  close(fds[1]);
-  std::string message;
-  char buf[4096];
-  for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) > 0;)
-    message.append(buf, static_cast<std::size_t>(n));
-  close(fds[0]);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  if (WIFSIGNALED(status))
+  });
+  if (outcome.failure.rfind("killed by signal", 0) == 0)
     throw RunFailure("plan: planner " + request.planner + " crashed inside OMPL (" +
-                     strsignal(WTERMSIG(status)) + "); try another --seed or planner");
-  if (message.empty() || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw RunFailure("plan: the planning process ended without a result");
+                     outcome.failure + "); try another --seed or planner");
+  const std::string& message = outcome.output;
+  if (!outcome.failure.empty() || message.empty())
+    throw RunFailure("plan: the planning process ended without a result (" + outcome.failure + ")");
   // An error in the child (a bad planner parameter, say) is the same error here.
   if (message[0] == 'E') throw InputError(message.substr(1));
   if (message[0] == 'F') throw RunFailure(message.substr(1));
@@ -245,12 +212,6 @@ void runPlan(const PlanCommandOptions& o) {
   }
 }
 
-std::string plannerList() {
-  std::string out;
-  for (const auto& n : plannerNames()) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
-
 }  // namespace
 
 void addPlanCommand(CLI::App& app) {
@@ -259,7 +220,8 @@ void addPlanCommand(CLI::App& app) {
       "plan", "Plan one global path (grid A*/Theta* or an OMPL planner) and render it");
   addInputArgument(*cmd, o->input);
   addAuthorsDataOption(*cmd, o->authors_data);
-  cmd->add_option("--planner", o->planner, "One of: " + plannerList())->capture_default_str();
+  cmd->add_option("--planner", o->planner, "One of: " + io::joined(plannerNames()))
+      ->capture_default_str();
   cmd->add_option("--start", o->start, "Start x,y[,yaw] in metres / radians");
   cmd->add_option("--goal", o->goal, "Goal x,y[,yaw]");
   cmd->add_option("--task", o->task_id, "Use this task of the scenario instead of --start/--goal");

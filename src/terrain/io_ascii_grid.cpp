@@ -10,9 +10,9 @@
 #include <map>
 #include <string>
 
-#include "io_text.hpp"
 #include "terranav/core/atomic_file.hpp"
 #include "terranav/core/error.hpp"
+#include "terranav/core/text_io.hpp"
 #include "terranav/terrain/map_io.hpp"
 
 namespace terranav {

@@ -20,9 +20,9 @@
 #include <string>
 #include <vector>
 
-#include "io_text.hpp"
 #include "terranav/core/atomic_file.hpp"
 #include "terranav/core/error.hpp"
+#include "terranav/core/text_io.hpp"
 #include "terranav/core/yaml_config.hpp"
 #include "terranav/terrain/map_io.hpp"
 

@@ -4,8 +4,8 @@
 
 #include <filesystem>
 
-#include "io_text.hpp"
 #include "terranav/core/error.hpp"
+#include "terranav/core/text_io.hpp"
 
 namespace terranav {
 namespace {

@@ -10,9 +10,9 @@
 #include <filesystem>
 #include <limits>
 
-#include "io_text.hpp"
 #include "terranav/core/error.hpp"
 #include "terranav/core/random.hpp"
+#include "terranav/core/text_io.hpp"
 #include "terranav/core/yaml_config.hpp"
 #include "terranav/terrain/terrain_builder.hpp"
 

@@ -5,7 +5,7 @@
 
 #include <cairo.h>
 
-#include "cairo_bytes.hpp"
+#include "cairo_support.hpp"
 #include "terranav/core/atomic_file.hpp"
 #include "terranav/core/error.hpp"
 
@@ -15,7 +15,6 @@ namespace {
 
 constexpr double kBaseWidth = 900.0;  // sizes below are given for this width
 constexpr int kTickTarget = 6;
-constexpr const char* kFont = "DejaVu Sans";
 const Rgba kInk{0.10, 0.10, 0.10, 1.0};
 const Rgba kNoteInk{0.25, 0.25, 0.25, 1.0};
 const Rgba kBar{0.27, 0.47, 0.71, 1.0};
@@ -28,33 +27,6 @@ constexpr double kTitleFont = 17.0;
 constexpr double kLabelFont = 13.0;
 constexpr double kNoteFont = 12.0;
 constexpr double kAxisFont = 14.0;
-
-// A Cairo context that draws at one scale: fonts and lengths are given at kBaseWidth.
-struct Pen {
-  cairo_t* cr;
-  double scale;
-
-  double px(double base) const { return base * scale; }
-  void colour(const Rgba& c) const { cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a); }
-  void font(double size_base, bool bold = false) const {
-    cairo_select_font_face(cr, kFont, CAIRO_FONT_SLANT_NORMAL,
-                           bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_font_size(cr, px(size_base));
-  }
-  double width(const std::string& s) const {
-    cairo_text_extents_t ext;
-    cairo_text_extents(cr, s.c_str(), &ext);
-    return ext.x_advance;
-  }
-  // Text whose box (advance width x cap height) has its point (ax, ay) in [0, 1]^2 at (x, y).
-  void text(const std::string& s, double x, double y, double ax, double ay) const {
-    cairo_font_extents_t fext;
-    cairo_font_extents(cr, &fext);
-    const double cap = 0.72 * fext.ascent;  // DejaVu Sans cap height
-    cairo_move_to(cr, x - ax * width(s), y + (1.0 - ay) * cap);
-    cairo_show_text(cr, s.c_str());
-  }
-};
 
 // A reference line's label on the axis, in its row below the tick labels' row 0.
 struct ReferenceLabel {
@@ -140,7 +112,7 @@ Plan makePlan(const BarChartSpec& spec, cairo_t* measure) {
 
   pen.font(kLabelFont);
   double label_w = 0.0;
-  for (const BarRow& row : spec.rows) label_w = std::max(label_w, pen.width(row.label));
+  for (const BarRow& row : spec.rows) label_w = std::max(label_w, pen.textWidth(row.label));
   const double left = std::round(std::max(pen.px(40.0), pen.px(22.0) + label_w));
 
   // Right margin: the smallest that keeps every note right of its bar inside the figure, at
@@ -150,7 +122,7 @@ Plan makePlan(const BarChartSpec& spec, cairo_t* measure) {
   double right = pen.px(24.0);
   for (std::size_t i = 0; i < spec.rows.size(); ++i) {
     const double v = spec.rows[i].value;
-    note_w[i] = pen.width(spec.rows[i].note);
+    note_w[i] = pen.textWidth(spec.rows[i].note);
     if (std::isnan(v)) continue;
     fraction[i] = std::clamp((v - lo) / span, 0.0, 1.0);
     const double room = spec.width_px - edge - left - gap - (v > hi ? arrow : 0.0) - note_w[i];
@@ -184,7 +156,7 @@ Plan makePlan(const BarChartSpec& spec, cairo_t* measure) {
   for (double v : spec.reference_lines) {
     if (v < lo || v > hi) continue;
     ReferenceLabel r{v, formatTick(v, std::min(plan.tick_step, exactStep(v))), 0, 0, 0};
-    const double w = pen.width(r.text);
+    const double w = pen.textWidth(r.text);
     r.x0 = xOf(v) - w / 2;
     r.x1 = xOf(v) + w / 2;
     const auto clash = [&](const ReferenceLabel& o) {
@@ -196,7 +168,7 @@ Plan makePlan(const BarChartSpec& spec, cairo_t* measure) {
   }
   pen.font(kLabelFont);
   for (double v : plan.ticks) {
-    const double w = pen.width(formatTick(v, plan.tick_step));
+    const double w = pen.textWidth(formatTick(v, plan.tick_step));
     const double x0 = xOf(v) - w / 2;
     const double x1 = xOf(v) + w / 2;
     bool free = true;
@@ -310,7 +282,7 @@ void draw(const BarChartSpec& spec, const Plan& plan, cairo_t* cr) {
       background.a = 0.85;
       pen.colour(background);
       cairo_rectangle(cr, plan.note_x[i] - pen.px(2.0), layout.centre_y[i] - pen.px(8.0),
-                      pen.width(spec.rows[i].note) + pen.px(4.0), pen.px(16.0));
+                      pen.textWidth(spec.rows[i].note) + pen.px(4.0), pen.px(16.0));
       cairo_fill(cr);
     }
     pen.colour(plan.note_inside[i] ? Rgba{1.0, 1.0, 1.0, 1.0} : kNoteInk);
@@ -328,7 +300,7 @@ void draw(const BarChartSpec& spec, const Plan& plan, cairo_t* cr) {
     // Centred on the figure; a title wider than the figure is set smaller until it fits.
     pen.font(kTitleFont, true);
     const double room = layout.width - pen.px(20.0);
-    const double w = pen.width(spec.title);
+    const double w = pen.textWidth(spec.title);
     if (w > room) cairo_set_font_size(cr, pen.px(kTitleFont) * room / w);
     pen.text(spec.title, layout.width / 2.0, plot.y0 - pen.px(18.0), 0.5, 1.0);
   }

@@ -11,7 +11,7 @@
 #include <cairo-svg.h>
 #include <cairo.h>
 
-#include "cairo_bytes.hpp"
+#include "cairo_support.hpp"
 #include "terranav/core/atomic_file.hpp"
 #include "terranav/core/error.hpp"
 
@@ -20,11 +20,8 @@ namespace terranav::viz {
 namespace {
 
 constexpr double kBaseWidth = 900.0;  // sizes in the styles are given for this width
-constexpr const char* kFont = "DejaVu Sans";
 const Rgba kUnknownGrey{0.86, 0.86, 0.86, 1.0};
 const Rgba kInk{0.10, 0.10, 0.10, 1.0};
-
-void setColour(cairo_t* cr, const Rgba& c) { cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a); }
 
 std::uint32_t packPremultiplied(const Rgba& c) {
   auto channel = [&](double v) {
@@ -87,33 +84,12 @@ struct Figure::Impl {
 
   double px(double base) const { return base * scale; }
 
-  void font(double size_base, bool bold = false) {
-    cairo_select_font_face(cr, kFont, CAIRO_FONT_SLANT_NORMAL,
-                           bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_font_size(cr, px(size_base));
-  }
-
-  // Draws text with its anchor at (x, y); ax, ay in [0, 1] pick the anchor inside the text box
-  // (0 = left/top, 0.5 = centre, 1 = right/bottom), measured on the ink extents' height.
+  Pen pen() const { return {cr, scale}; }
+  void font(double size_base, bool bold = false) { pen().font(size_base, bold); }
   void text(const std::string& s, double x, double y, double ax, double ay, double angle = 0.0) {
-    cairo_text_extents_t ext;
-    cairo_text_extents(cr, s.c_str(), &ext);
-    cairo_font_extents_t fext;
-    cairo_font_extents(cr, &fext);
-    cairo_save(cr);
-    cairo_translate(cr, x, y);
-    cairo_rotate(cr, angle);
-    const double h = fext.ascent * 0.72;  // cap height of DejaVu Sans, about 0.72 ascent
-    cairo_move_to(cr, -ax * ext.x_advance, -ay * h + h);
-    cairo_show_text(cr, s.c_str());
-    cairo_restore(cr);
+    pen().text(s, x, y, ax, ay, angle);
   }
-
-  double textWidth(const std::string& s) {
-    cairo_text_extents_t ext;
-    cairo_text_extents(cr, s.c_str(), &ext);
-    return ext.x_advance;
-  }
+  double textWidth(const std::string& s) { return pen().textWidth(s); }
 
   void markerPath(double x, double y, const MarkerStyle& style) {
     const double r = px(style.radius_px);

@@ -1,7 +1,5 @@
 #include "terranav/viz/path_csv.hpp"
 
-#include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -9,6 +7,7 @@
 
 #include "terranav/core/atomic_file.hpp"
 #include "terranav/core/error.hpp"
+#include "terranav/core/text_io.hpp"
 
 namespace terranav::viz {
 
@@ -30,22 +29,10 @@ std::vector<std::string> splitFields(const std::string& line) {
   return fields;
 }
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
 double parseNumber(const std::string& text, const std::string& file, int line,
                    const std::string& column) {
-  std::size_t used = 0;
   double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  TERRANAV_REQUIRE(used == text.size() && !text.empty() && std::isfinite(value), file,
+  TERRANAV_REQUIRE(io::parseNumber(text, value), file,
                    "line " + std::to_string(line) + ", column " + column,
                    "expected a finite number", text);
   return value;
@@ -69,7 +56,7 @@ Path readPathCsv(const std::string& path) {
                    "");
   int ix = -1, iy = -1, iyaw = -1;
   for (std::size_t i = 0; i < header.size(); ++i) {
-    const std::string name = lower(header[i]);
+    const std::string name = io::lowerCase(header[i]);
     if (name == "x") ix = static_cast<int>(i);
     if (name == "y") iy = static_cast<int>(i);
     if (name == "yaw") iyaw = static_cast<int>(i);

@@ -30,6 +30,19 @@ std::optional<double> validHeading(const PoseValidity& validity, const Eigen::Ve
   return std::nullopt;
 }
 
+// The pose to plan from or to: the requested one when its yaw was given (if valid), else the
+// requested position at the valid heading closest to `heading`; nullopt when there is none.
+std::optional<Pose2> usablePose(const PoseValidity& validity, const Pose2& requested,
+                                bool yaw_given, double heading) {
+  if (yaw_given)
+    return validity.isValid(requested) ? std::optional<Pose2>(requested) : std::nullopt;
+  const auto yaw = validHeading(validity, requested.position(), heading);
+  if (!yaw) return std::nullopt;
+  Pose2 pose = requested;
+  pose.yaw = *yaw;
+  return pose;
+}
+
 }  // namespace
 
 void setOmplSeed(std::uint32_t seed) { ompl::RNG::setSeed(seed); }
@@ -52,28 +65,20 @@ PlanResult planPath(const TerrainPlanningContext& context, const PlanRequest& re
   const auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
-  if (request.start_yaw_given) {
-    if (!validity.isValid(request.start)) result.status = PlanStatus::kInvalidStart;
-  } else if (const auto yaw = validHeading(validity, request.start.position(), heading)) {
-    result.start.yaw = *yaw;
-  } else {
+  const auto start_pose = usablePose(validity, request.start, request.start_yaw_given, heading);
+  if (!start_pose) {
     result.status = PlanStatus::kInvalidStart;
-  }
-  if (result.status == PlanStatus::kInvalidStart) {
     result.time_s = elapsed();
     return result;
   }
-  if (request.goal_yaw_given) {
-    if (!validity.isValid(request.goal)) result.status = PlanStatus::kInvalidGoal;
-  } else if (const auto yaw = validHeading(validity, request.goal.position(), heading)) {
-    result.goal.yaw = *yaw;
-  } else {
+  result.start = *start_pose;
+  const auto goal_pose = usablePose(validity, request.goal, request.goal_yaw_given, heading);
+  if (!goal_pose) {
     result.status = PlanStatus::kInvalidGoal;
-  }
-  if (result.status == PlanStatus::kInvalidGoal) {
     result.time_s = elapsed();
     return result;
   }
+  result.goal = *goal_pose;
 
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   ob::ScopedState<> start(si->getStateSpace()), goal(si->getStateSpace());

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <sstream>
 
 #include <ompl/base/goals/GoalState.h>
@@ -28,6 +29,7 @@
 #include <ompl/util/Console.h>
 
 #include "terranav/core/error.hpp"
+#include "terranav/core/text_io.hpp"
 #include "terranav/core/yaml_config.hpp"
 
 namespace ob = ompl::base;
@@ -41,10 +43,10 @@ Eigen::Vector2d planar(const ob::State* s) {
   return {se2->getX(), se2->getY()};
 }
 
-std::string joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
+// The grid's cost per metre in the state's cell; +inf off the grid.
+double costPerMetreAt(const CostGrid& grid, const ob::State* s) {
+  const auto cell = grid.geometry.cellAt(planar(s));
+  return cell ? grid.cost_per_m(cell->ix, cell->iy) : std::numeric_limits<double>::infinity();
 }
 
 // c_min * planar distance from the state to the goal state: admissible for both objectives.
@@ -143,10 +145,7 @@ TerrainCostObjective::TerrainCostObjective(const ob::SpaceInformationPtr& si,
 }
 
 ob::Cost TerrainCostObjective::stateCost(const ob::State* s) const {
-  const CostGrid& grid = context_.evalGrid();
-  const auto cell = grid.geometry.cellAt(planar(s));
-  if (!cell) return infiniteCost();
-  return ob::Cost(grid.cost_per_m(cell->ix, cell->iy));
+  return ob::Cost(costPerMetreAt(context_.evalGrid(), s));
 }
 
 ob::Cost TerrainCostObjective::motionCost(const ob::State* s1, const ob::State* s2) const {
@@ -291,8 +290,7 @@ class TerrainWorkObjective : public ob::MechanicalWorkOptimizationObjective {
   TerrainWorkObjective(const ob::SpaceInformationPtr& si, const CostGrid& grid)
       : ob::MechanicalWorkOptimizationObjective(si), grid_(grid) {}
   ob::Cost stateCost(const ob::State* s) const override {
-    const auto cell = grid_.geometry.cellAt(planar(s));
-    return cell ? ob::Cost(grid_.cost_per_m(cell->ix, cell->iy)) : infiniteCost();
+    return ob::Cost(costPerMetreAt(grid_, s));
   }
 
  private:
@@ -356,7 +354,7 @@ ob::PlannerPtr makeUnnamedPlanner(const std::string& name, const ob::SpaceInform
     return sst;
   }
   throwInputError("planner registry", "planner",
-                  "unknown planner; valid: " + joined(plannerNames()), name);
+                  "unknown planner; valid: " + io::joined(plannerNames()), name);
 }
 
 }  // namespace
@@ -373,7 +371,7 @@ void applyPlannerParams(ob::Planner& planner, const ConfigNode& params) {
   if (!params.isMap()) params.fail("expected a mapping of planner parameters");
   std::vector<std::string> valid;
   planner.params().getParamNames(valid);
-  const std::string valid_text = valid.empty() ? "(none)" : joined(valid);
+  const std::string valid_text = valid.empty() ? "(none)" : io::joined(valid);
   // OMPL reports a rejected value on its console as well; the InputError below says it once.
   struct QuietOmpl {
     ompl::msg::LogLevel level = ompl::msg::getLogLevel();

@@ -1,4 +1,4 @@
-#include "cairo_bytes.hpp"
+#include "cairo_support.hpp"
 
 #include "terranav/core/error.hpp"
 

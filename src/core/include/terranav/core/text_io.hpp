@@ -1,6 +1,6 @@
 #pragma once
-// Private helpers shared by the map and task readers: locale-independent number parsing and
-// whitespace splitting. Not installed.
+// Text helpers shared by the readers and writers of every layer: locale-independent number
+// parsing and printing, whitespace splitting, case folding and joining lists for messages.
 
 #include <cctype>
 #include <charconv>
@@ -65,6 +65,17 @@ inline std::string doubleText(double value) {
 inline std::string lowerCase(std::string_view text) {
   std::string out(text);
   for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+/// The items with `separator` between them ("a, b, c"), for option help and error messages.
+inline std::string joined(const std::vector<std::string>& items,
+                          std::string_view separator = ", ") {
+  std::string out;
+  for (const std::string& item : items) {
+    if (!out.empty()) out += separator;
+    out += item;
+  }
   return out;
 }
 
