@@ -97,40 +97,59 @@ PaddedCostField::PaddedCostField(const CostGrid& grid)
 
 double PaddedCostField::centerSegmentCost(int ax, int ay, int bx, int by, double budget) const {
   const int dx = bx - ax, dy = by - ay;
-  const std::int64_t adx = std::abs(dx), ady = std::abs(dy);
   std::int32_t cell = index(ax, ay);
   if (!free(cell)) return kInf;
-  if (adx == 0 && ady == 0) return 0.0;
-  // Parametrise the segment by T in [0, D], D = 2 ux uy: the k-th vertical grid line is
-  // crossed at T = (2k + 1) uy and the k-th horizontal one at (2k + 1) ux, all integers.
-  const std::int64_t ux = std::max<std::int64_t>(adx, 1), uy = std::max<std::int64_t>(ady, 1);
-  const std::int64_t end = 2 * ux * uy;
-  constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
-  std::int64_t tx = adx ? uy : kNever, ty = ady ? ux : kNever;
+  if (dx == 0 && dy == 0) return 0.0;
+  // Walk the major axis one column of cells at a time: with |slope| <= 1 a column holds one or
+  // two cells of the segment, so each step adds both with weights and no data-dependent branch.
+  const bool x_major = std::abs(dx) >= std::abs(dy);
+  const int major = x_major ? std::abs(dx) : std::abs(dy);
+  const int minor = x_major ? std::abs(dy) : std::abs(dx);
   const std::int32_t step_x = dx > 0 ? 1 : -1, step_y = dy > 0 ? stride_ : -stride_;
-  const double per_t = resolution_ * std::sqrt(static_cast<double>(adx * adx + ady * ady)) /
-                       static_cast<double>(end);
-  // Accumulate (cost - c_lower) * dT: the budget test is then one comparison per cell against
-  // the budget less the least possible cost of the whole segment.
-  const double limit = budget / per_t - c_lower_ * static_cast<double>(end);
+  const std::int32_t step_major = x_major ? step_x : step_y;
+  const std::int32_t step_minor = x_major ? step_y : step_x;
+  // Parametrise the segment by T in [0, D], D = 2 major m (m = max(minor, 1)): column k spans
+  // [(2k - 1) m, (2k + 1) m] clipped to [0, D] and minor grid line j is crossed at (2j + 1) major.
+  // All are integers, so a crossing at a grid vertex is detected exactly.
+  const std::int64_t m = std::max(minor, 1), total = 2 * static_cast<std::int64_t>(major) * m;
+  const std::int64_t column = 2 * m, cross_step = 2 * static_cast<std::int64_t>(major);
+  const double per_t = resolution_ * std::sqrt(static_cast<double>(dx) * dx +
+                                               static_cast<double>(dy) * dy) /
+                       static_cast<double>(total);
+  // Sum (cost - c_lower) * dT: the budget test is then one comparison per column against the
+  // budget less the least possible cost of the whole segment. A blocked cell (+inf, or
+  // inf * 0 = NaN when it only bounds the column) fails the test.
+  const double limit = budget / per_t - c_lower_ * static_cast<double>(total);
   double excess = 0.0;
-  std::int64_t t = 0;
-  for (;;) {
-    const float c = at(cell);
-    if (!(c < std::numeric_limits<float>::max())) return kInf;
-    const std::int64_t t_next = std::min(std::min(tx, ty), end);
-    excess += (static_cast<double>(c) - c_lower_) * static_cast<double>(t_next - t);
-    if (t_next == end) break;
-    if (excess > limit) return kInf;
-    t = t_next;
-    const bool cross_x = tx == t_next, cross_y = ty == t_next;
-    // Through a grid vertex: both cells beside it must be free.
-    if (cross_x && cross_y && (!free(cell + step_x) || !free(cell + step_y))) return kInf;
-    cell += (cross_x ? step_x : 0) + (cross_y ? step_y : 0);
-    tx += cross_x ? 2 * uy : 0;
-    ty += cross_y ? 2 * ux : 0;
+  std::int64_t lo = 0, hi = m;
+  std::int64_t cross = minor > 0 ? major : std::numeric_limits<std::int64_t>::max() / 2;
+  std::int32_t second = cell;
+  // Masks rather than conditionals: whether a column splits follows no pattern a branch
+  // predictor could learn.
+  const auto addColumn = [&] {
+    const std::int64_t split = -static_cast<std::int64_t>(cross < hi);  // 0 or all ones
+    const std::int64_t first_end = hi + ((cross - hi) & split);
+    second = cell + (step_minor & static_cast<std::int32_t>(split));
+    excess += (static_cast<double>(at(cell)) - c_lower_) * static_cast<double>(first_end - lo) +
+              (static_cast<double>(at(second)) - c_lower_) * static_cast<double>(hi - first_end);
+    cross += cross_step & split;
+    return excess <= limit;
+  };
+  for (int k = 0; k < major; ++k) {
+    if (!addColumn()) return kInf;
+    cell = second + step_major;
+    if (cross == hi) {
+      // Through a grid vertex: both cells beside it must be free.
+      if (!free(cell) || !free(second + step_minor)) return kInf;
+      cell += step_minor;
+      cross += cross_step;
+    }
+    lo = hi;
+    hi += column;
   }
-  return excess > limit ? kInf : (excess + c_lower_ * static_cast<double>(end)) * per_t;
+  hi = total;
+  if (!addColumn()) return kInf;
+  return (excess + c_lower_ * static_cast<double>(total)) * per_t;
 }
 
 CostGrid uniformCostGrid(const GridGeometry& geometry, const MaskLayer& free) {

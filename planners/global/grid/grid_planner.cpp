@@ -8,15 +8,8 @@
 namespace terranav {
 namespace {
 
-// Min-heap on the packed key (f, then larger g first: deeper vertices, fewer expansions).
-struct HeapLess {
-  template <typename E>
-  bool operator()(const E& a, const E& b) const {
-    return a.key > b.key;
-  }
-};
-
-// Non-negative floats order like their bit patterns, so (f, -g) packs into one integer.
+// Open-list key: f, then larger g first (deeper vertices, fewer expansions). Non-negative floats
+// order like their bit patterns, so (f, -g) packs into one integer.
 std::uint64_t heapKey(float f, float g) {
   std::uint32_t fb, gb;
   std::memcpy(&fb, &f, sizeof fb);
@@ -89,9 +82,8 @@ Eigen::Vector2d GridPlanner::center(std::int32_t cell) const {
 }
 
 void GridPlanner::push(std::int32_t cell, double g, double h) {
-  const float gf = static_cast<float>(g);
-  heap_.push_back({heapKey(static_cast<float>(g + h), gf), gf, cell});
-  std::push_heap(heap_.begin(), heap_.end(), HeapLess{});
+  const float gf = static_cast<float>(g), f = static_cast<float>(g + h);
+  open_.push({heapKey(f, gf), gf, cell}, f);
 }
 
 GridPlanResult GridPlanner::plan(GridAlgorithm algorithm, const Eigen::Vector2d& start,
@@ -146,18 +138,19 @@ GridPlanResult GridPlanner::plan(GridAlgorithm algorithm, const Eigen::Vector2d&
     return 0.5 * step_len[k] * (static_cast<double>(field_.at(a)) + field_.at(b));
   };
 
-  heap_.clear();
+  // The open list's f band is narrow (most keys rise by a fraction of a step's cost), so buckets
+  // are 1/64 of the least cost of an orthogonal step (measured: 1/8 to 1/256 all help A* on
+  // the authors' map 2; a step wide is no faster than one heap).
+  const double h0 = heuristic(s0 % stride, s0 / stride);
+  open_.reset(h0, c_min * res / 64.0);
   nodes_[s0].g = 0.0;
   nodes_[s0].parent = s0;
   nodes_[s0].stamp = seen_stamp;
-  push(s0, 0.0, heuristic(s0 % stride, s0 / stride));
+  push(s0, 0.0, h0);
   bool found = false;
   long expansions = 0;
-  const HeapLess cmp;
-  while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), cmp);
-    const HeapEntry top = heap_.back();
-    heap_.pop_back();
+  while (!open_.empty()) {
+    const BucketHeap::Entry top = open_.pop();
     const std::int32_t s = top.cell;
     if (nodes_[s].stamp == closed_stamp || top.g != static_cast<float>(nodes_[s].g))
       continue;  // stale entry

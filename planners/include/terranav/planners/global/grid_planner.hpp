@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 
+#include "terranav/planners/global/bucket_heap.hpp"
 #include "terranav/planners/global/cost_grid.hpp"
 #include "terranav/planners/global/plan_status.hpp"
 
@@ -51,12 +52,6 @@ class GridPlanner {
   const CostGrid& grid() const { return grid_; }
 
  private:
-  struct HeapEntry {
-    std::uint64_t key;  ///< f and g packed (grid_planner.cpp)
-    float g;
-    std::int32_t cell;  ///< flat index into field_
-  };
-
   Eigen::Vector2d center(std::int32_t cell) const;
   void push(std::int32_t cell, double g, double h);
 
@@ -72,7 +67,7 @@ class GridPlanner {
   // Per flat index of field_ (the padded ring is never entered).
   std::vector<Node> nodes_;
   std::uint32_t generation_ = 0;
-  std::vector<HeapEntry> heap_;
+  BucketHeap open_;  ///< keys pack f and g (grid_planner.cpp); cells index field_
 };
 
 }  // namespace terranav

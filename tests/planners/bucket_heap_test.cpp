@@ -1,0 +1,65 @@
+// The grid searches' open list pops keys in the order of one binary heap, also for keys below
+// the bucket being emptied (Theta*'s path 2) and beyond the last bucket.
+
+#include <cstring>
+#include <functional>
+#include <queue>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "terranav/planners/global/bucket_heap.hpp"
+
+namespace terranav {
+namespace {
+
+// Key with f in the high bits, as the grid planner packs it.
+std::uint64_t keyOf(float f, std::uint32_t low) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &f, sizeof bits);
+  return (static_cast<std::uint64_t>(bits) << 32) | low;
+}
+
+TEST(BucketHeap, PopsInKeyOrderUnderMixedPushesAndPops) {
+  std::mt19937 rng(5);
+  BucketHeap open;
+  for (int query = 0; query < 3; ++query) {  // reset keeps working on a used queue
+    open.reset(10.0, 0.01);
+    std::priority_queue<std::uint64_t, std::vector<std::uint64_t>, std::greater<>> reference;
+    float last = 10.0f;
+    std::uniform_real_distribution<float> rise(-0.05f, 0.3f);  // some keys below the last pop
+    std::uniform_int_distribution<std::uint32_t> low(0, 3);    // many equal f, ties on low bits
+    int pops = 0;
+    for (int step = 0; step < 20000; ++step) {
+      const int pushes = static_cast<int>(rng() % 3);
+      for (int k = 0; k < pushes; ++k) {
+        // Mostly near the last key, now and then far beyond the last bucket or below the base.
+        float f = last + rise(rng);
+        if (rng() % 500 == 0) f = 2000.0f + static_cast<float>(rng() % 100);
+        if (rng() % 500 == 0) f = 1.0f;
+        const std::uint64_t key = keyOf(f, low(rng));
+        open.push({key, 0.0f, step}, f);
+        reference.push(key);
+      }
+      if (!reference.empty() && rng() % 2 == 0) {
+        ASSERT_FALSE(open.empty());
+        const BucketHeap::Entry e = open.pop();
+        ASSERT_EQ(e.key, reference.top()) << "pop " << pops;
+        reference.pop();
+        std::uint32_t bits = static_cast<std::uint32_t>(e.key >> 32);
+        std::memcpy(&last, &bits, sizeof last);
+        ++pops;
+      }
+    }
+    while (!reference.empty()) {
+      ASSERT_EQ(open.pop().key, reference.top());
+      reference.pop();
+    }
+    EXPECT_TRUE(open.empty());
+    EXPECT_GT(pops, 5000);
+  }
+}
+
+}  // namespace
+}  // namespace terranav
