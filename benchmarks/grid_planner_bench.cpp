@@ -4,6 +4,7 @@
 // The authors' maps are read from $TERRANAV_AUTHORS_DATA (or the default folder); without
 // them only the synthetic maps run.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -138,7 +139,11 @@ void registerAll() {
          {GridAlgorithm::kAStar, GridAlgorithm::kThetaStar, GridAlgorithm::kLazyThetaStar}) {
       benchmark::RegisterBenchmark(("GridPlanner/" + map + "/" + toString(a)).c_str(),
                                    [map, a](benchmark::State& s) { runPlanner(s, map, a); })
-          ->Unit(benchmark::kMillisecond);
+          ->Unit(benchmark::kMillisecond)
+          // On a shared machine the fastest repetition is the one least disturbed.
+          ->ComputeStatistics("min", [](const std::vector<double>& v) {
+            return *std::min_element(v.begin(), v.end());
+          });
     }
   }
 }
