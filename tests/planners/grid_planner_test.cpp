@@ -224,6 +224,35 @@ TEST(GridPlanner, ThetaStarAvoidsExpensiveTerrain) {
   EXPECT_LE(r.cost, a.cost + 1e-9);
 }
 
+TEST(GridPlanner, ThetaStarNeverDearerThanAStarOnTerrainCosts) {
+  // Smooth costs of 1.2 to 3.2 per metre with 3 % of the cells blocked, 20 random queries.
+  std::mt19937 rng(3);
+  CostGrid grid = openGrid(120, 120);
+  std::bernoulli_distribution blocked(0.03);
+  for (int iy = 0; iy < 120; ++iy)
+    for (int ix = 0; ix < 120; ++ix) {
+      grid.cost_per_m(ix, iy) =
+          static_cast<float>(2.2 + 0.6 * std::sin(ix / 9.0) + 0.4 * std::cos(iy / 7.0));
+      grid.free(ix, iy) = blocked(rng) ? 0 : 1;
+    }
+  grid.c_min = grid.cost_per_m.minCoeff();
+  GridPlanner planner(grid);
+  std::uniform_real_distribution<double> u(0.5, 119.5);
+  int queries = 0, cheaper = 0;
+  while (queries < 20) {
+    const Eigen::Vector2d s(u(rng), u(rng)), g(u(rng), u(rng));
+    const GridPlanResult astar = planner.plan(GridAlgorithm::kAStar, s, g);
+    if (astar.status != PlanStatus::kSolved) continue;  // start or goal on an obstacle
+    ++queries;
+    const GridPlanResult theta = planner.plan(GridAlgorithm::kThetaStar, s, g);
+    ASSERT_EQ(theta.status, PlanStatus::kSolved);
+    EXPECT_LE(theta.cost, astar.cost + 1e-9);
+    EXPECT_NEAR(theta.cost, polylineCost(grid, theta.points), 1e-9);
+    if (theta.cost < 0.99 * astar.cost) ++cheaper;
+  }
+  EXPECT_GE(cheaper, 10) << "any-angle paths should beat 8-connected ones on most queries";
+}
+
 TEST(GridPlanner, InvalidStartGoalAndNoPathAreStatuses) {
   CostGrid grid = openGrid(20, 20);
   grid.free(3, 3) = 0;
