@@ -1,12 +1,11 @@
 // Speed of the grid planners (issue targets: Theta* at most 5 ms per query on the authors'
 // 200x200 maps and 200 ms on a 1024x1024 map, one core). A* on the same queries is the
 // baseline in the same binary; mean path cost and length are printed as counters, and
-// ms_per_query is the time per query (one iteration plans every query once).
+// s_per_query is the time per query (one iteration plans every query once).
 // The authors' maps are read from $TERRANAV_AUTHORS_DATA (or the default folder); without
 // them only the synthetic maps run.
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -115,9 +114,8 @@ void runPlanner(benchmark::State& state, const std::string& map, GridAlgorithm a
   // One iteration plans every query once, so the counters are exact means over the queries.
   GridPlanner planner(w->grid);
   long solved = 0, runs = 0;
-  double length = 0.0, cost = 0.0, expansions = 0.0, elapsed_s = 0.0;
+  double length = 0.0, cost = 0.0, expansions = 0.0;
   for (auto _ : state) {
-    const auto started = std::chrono::steady_clock::now();
     solved = runs = 0;
     length = cost = expansions = 0.0;
     for (const auto& [s, g] : w->queries) {
@@ -131,11 +129,12 @@ void runPlanner(benchmark::State& state, const std::string& map, GridAlgorithm a
       }
       expansions += r.expansions;
     }
-    elapsed_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   }
   const double queries = static_cast<double>(w->queries.size());
   state.counters["queries"] = queries;
-  state.counters["ms_per_query"] = 1e3 * elapsed_s / std::max(1.0, queries * state.iterations());
+  // Queries per second, inverted: seconds per query (printed with a unit, e.g. 4.5ms).
+  state.counters["s_per_query"] = benchmark::Counter(
+      queries, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["solved_pct"] = 100.0 * solved / std::max(1L, runs);
   state.counters["mean_length_m"] = length / std::max(1L, solved);
   state.counters["mean_cost"] = cost / std::max(1L, solved);

@@ -122,6 +122,8 @@ std::optional<RunRow> parseTsv(const std::string& line) {
   std::istringstream in(line);
   for (std::string field; std::getline(in, field, '\t');) f.push_back(field);
   if (f.size() != 13) return std::nullopt;
+  // strtod rather than io::parseNumber: "inf" (clearance on a map without obstacles) and "nan"
+  // (no first solution) are both values here.
   const auto number = [](const std::string& text, double& value) {
     char* end = nullptr;
     value = std::strtod(text.c_str(), &end);

@@ -88,7 +88,7 @@ ChildOutcome runInChildProcess(const std::function<std::string()>& work) {
     try {
       text = work();
     } catch (const std::exception& e) {
-      printError(oneLine(e.what()));
+      printError(e.what());
       _exit(3);
     }
     for (std::size_t sent = 0; sent < text.size();) {

@@ -30,6 +30,18 @@ CostGrid openGrid(int nx, int ny) {
   return uniformCostGrid(unitGeometry(nx, ny), MaskLayer::Ones(nx, ny));
 }
 
+// Blocks each cell with probability p_blocked (one draw per cell, row by row), then sets its
+// cost to cost(ix, iy); the draws come in the order the tests' expectations were made with.
+template <typename CostFn>
+void scatterCells(CostGrid& grid, std::mt19937& rng, double p_blocked, CostFn cost) {
+  std::bernoulli_distribution blocked(p_blocked);
+  for (int iy = 0; iy < grid.geometry.size_y; ++iy)
+    for (int ix = 0; ix < grid.geometry.size_x; ++ix) {
+      grid.free(ix, iy) = blocked(rng) ? 0 : 1;
+      grid.cost_per_m(ix, iy) = static_cast<float>(cost(ix, iy));
+    }
+}
+
 std::string dataDir() { return std::string(TERRANAV_SOURCE_DIR) + "/tests/data/movingai/"; }
 
 TEST(GridLineOfSight, OpenGridCostIsLength) {
@@ -83,13 +95,8 @@ TEST(GridLineOfSight, AgreesWithDenseSamplingOnRandomSegments) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0.0, 30.0);
   CostGrid grid = openGrid(30, 30);
-  std::bernoulli_distribution blocked(0.08);
   std::uniform_real_distribution<double> c(1.0, 4.0);
-  for (int iy = 0; iy < 30; ++iy)
-    for (int ix = 0; ix < 30; ++ix) {
-      grid.free(ix, iy) = blocked(rng) ? 0 : 1;
-      grid.cost_per_m(ix, iy) = static_cast<float>(c(rng));
-    }
+  scatterCells(grid, rng, 0.08, [&](int, int) { return c(rng); });
   int free_count = 0, blocked_count = 0;
   for (int k = 0; k < 400; ++k) {
     const Eigen::Vector2d a(u(rng), u(rng)), b(u(rng), u(rng));
@@ -120,13 +127,8 @@ TEST(GridLineOfSight, CentreToCentreTraceAgreesWithTraceSegment) {
   geo.resolution = 0.05;
   geo.origin = {-1.0, 2.0};
   CostGrid grid = uniformCostGrid(geo, MaskLayer::Ones(40, 30));
-  std::bernoulli_distribution blocked(0.05);
   std::uniform_real_distribution<double> c(1.0, 3.0);
-  for (int iy = 0; iy < 30; ++iy)
-    for (int ix = 0; ix < 40; ++ix) {
-      grid.free(ix, iy) = blocked(rng) ? 0 : 1;
-      grid.cost_per_m(ix, iy) = static_cast<float>(c(rng));
-    }
+  scatterCells(grid, rng, 0.05, [&](int, int) { return c(rng); });
   const PaddedCostField field(grid);
   std::uniform_int_distribution<int> ux(0, 39), uy(0, 29), small(-4, 4);
   int free_count = 0, blocked_count = 0, positive = 0, pruned = 0;
@@ -228,13 +230,9 @@ TEST(GridPlanner, ThetaStarNeverDearerThanAStarOnTerrainCosts) {
   // Smooth costs of 1.2 to 3.2 per metre with 3 % of the cells blocked, 20 random queries.
   std::mt19937 rng(3);
   CostGrid grid = openGrid(120, 120);
-  std::bernoulli_distribution blocked(0.03);
-  for (int iy = 0; iy < 120; ++iy)
-    for (int ix = 0; ix < 120; ++ix) {
-      grid.cost_per_m(ix, iy) =
-          static_cast<float>(2.2 + 0.6 * std::sin(ix / 9.0) + 0.4 * std::cos(iy / 7.0));
-      grid.free(ix, iy) = blocked(rng) ? 0 : 1;
-    }
+  scatterCells(grid, rng, 0.03, [](int ix, int iy) {
+    return 2.2 + 0.6 * std::sin(ix / 9.0) + 0.4 * std::cos(iy / 7.0);
+  });
   grid.c_min = grid.cost_per_m.minCoeff();
   GridPlanner planner(grid);
   std::uniform_real_distribution<double> u(0.5, 119.5);

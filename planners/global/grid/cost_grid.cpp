@@ -101,7 +101,8 @@ double PaddedCostField::centerSegmentCost(int ax, int ay, int bx, int by, double
   if (!free(cell)) return kInf;
   if (dx == 0 && dy == 0) return 0.0;
   // Walk the major axis one column of cells at a time: with |slope| <= 1 a column holds one or
-  // two cells of the segment, so each step adds both with weights and no data-dependent branch.
+  // two cells of the segment, so each step adds both with weights chosen by masks (whether a
+  // column splits follows no pattern a branch predictor could learn).
   const bool x_major = std::abs(dx) >= std::abs(dy);
   const int major = x_major ? std::abs(dx) : std::abs(dy);
   const int minor = x_major ? std::abs(dy) : std::abs(dx);
@@ -113,8 +114,8 @@ double PaddedCostField::centerSegmentCost(int ax, int ay, int bx, int by, double
   // All are integers, so a crossing at a grid vertex is detected exactly.
   const std::int64_t m = std::max(minor, 1), total = 2 * static_cast<std::int64_t>(major) * m;
   const std::int64_t column = 2 * m, cross_step = 2 * static_cast<std::int64_t>(major);
-  const double per_t = resolution_ * std::sqrt(static_cast<double>(dx) * dx +
-                                               static_cast<double>(dy) * dy) /
+  const double per_t = resolution_ *
+                       std::sqrt(static_cast<double>(dx) * dx + static_cast<double>(dy) * dy) /
                        static_cast<double>(total);
   // Sum (cost - c_lower) * dT: the budget test is then one comparison per column against the
   // budget less the least possible cost of the whole segment. A blocked cell (+inf, or
@@ -124,8 +125,6 @@ double PaddedCostField::centerSegmentCost(int ax, int ay, int bx, int by, double
   std::int64_t lo = 0, hi = m;
   std::int64_t cross = minor > 0 ? major : std::numeric_limits<std::int64_t>::max() / 2;
   std::int32_t second = cell;
-  // Masks rather than conditionals: whether a column splits follows no pattern a branch
-  // predictor could learn.
   const auto addColumn = [&] {
     const std::int64_t split = -static_cast<std::int64_t>(cross < hi);  // 0 or all ones
     const std::int64_t first_end = hi + ((cross - hi) & split);

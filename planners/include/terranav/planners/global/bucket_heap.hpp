@@ -74,7 +74,8 @@ class BucketHeap {
   std::size_t bucketOf(float f) const {
     const double x = (static_cast<double>(f) - base_) * inv_width_;
     if (!(x > 0.0)) return 0;
-    return x >= static_cast<double>(kMaxBuckets - 1) ? kMaxBuckets - 1 : static_cast<std::size_t>(x);
+    return x >= static_cast<double>(kMaxBuckets - 1) ? kMaxBuckets - 1
+                                                     : static_cast<std::size_t>(x);
   }
 
   std::vector<std::vector<Entry>> buckets_;
