@@ -1,4 +1,4 @@
-// The grid searches' open list pops keys in the order of one binary heap, also for keys below
+// The grid searches' open list pops keys in the order of one priority queue, also for keys below
 // the bucket being emptied (Theta*'s path 2) and beyond the last bucket.
 
 #include <cstring>
@@ -30,7 +30,7 @@ TEST(BucketHeap, PopsInKeyOrderUnderMixedPushesAndPops) {
     float last = 10.0f;
     std::uniform_real_distribution<float> rise(-0.05f, 0.3f);  // some keys below the last pop
     std::uniform_int_distribution<std::uint32_t> low(0, 3);    // many equal f, ties on low bits
-    int pops = 0;
+    int pops = 0, peeked = 0;
     for (int step = 0; step < 20000; ++step) {
       const int pushes = static_cast<int>(rng() % 3);
       for (int k = 0; k < pushes; ++k) {
@@ -44,7 +44,11 @@ TEST(BucketHeap, PopsInKeyOrderUnderMixedPushesAndPops) {
       }
       if (!reference.empty() && rng() % 2 == 0) {
         ASSERT_FALSE(open.empty());
+        const BucketHeap::Entry* next = open.peek();  // a hint: may be absent, never wrong
+        if (next) ++peeked;
+        const std::uint64_t peeked_key = next ? next->key : 0;
         const BucketHeap::Entry e = open.pop();
+        if (next) ASSERT_EQ(peeked_key, e.key) << "peek before pop " << pops;
         ASSERT_EQ(e.key, reference.top()) << "pop " << pops;
         reference.pop();
         std::uint32_t bits = static_cast<std::uint32_t>(e.key >> 32);
@@ -58,6 +62,7 @@ TEST(BucketHeap, PopsInKeyOrderUnderMixedPushesAndPops) {
     }
     EXPECT_TRUE(open.empty());
     EXPECT_GT(pops, 5000);
+    EXPECT_GT(peeked, pops / 2);
   }
 }
 

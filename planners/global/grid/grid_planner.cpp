@@ -152,6 +152,15 @@ GridPlanResult GridPlanner::plan(GridAlgorithm algorithm, const Eigen::Vector2d&
   while (!open_.empty()) {
     const BucketHeap::Entry top = open_.pop();
     const std::int32_t s = top.cell;
+    // The next vertex's three rows are far from this one's on large maps: fetch them meanwhile.
+    if (const BucketHeap::Entry* next = open_.peek()) {
+      const std::int32_t c = next->cell;
+      for (const std::int32_t row : {c - stride, c, c + stride}) {
+        __builtin_prefetch(&nodes_[row - 1]);
+        __builtin_prefetch(&nodes_[row + 1]);
+        __builtin_prefetch(field_.data() + row);
+      }
+    }
     if (nodes_[s].stamp == closed_stamp || top.g != static_cast<float>(nodes_[s].g))
       continue;  // stale entry
     const int sx = s % stride, sy = s / stride;

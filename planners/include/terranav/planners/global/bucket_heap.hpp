@@ -1,10 +1,11 @@
 #pragma once
 // Open list of the grid searches. Their keys f = g + h rise almost monotonically (exactly so for
 // A* with a consistent heuristic; Theta*'s path 2 can dip below the key being expanded), so
-// entries wait unsorted in buckets of f-width `width` and only the lowest non-empty bucket is a
-// binary heap: a push beyond it is an append, a pop sifts through one bucket. Entries come out
-// in the order a single binary heap on the same keys would give (equal keys aside), also for
-// keys below the current bucket, which join its heap.
+// entries wait unsorted in buckets of f-width `width`, and the lowest non-empty bucket is sorted
+// once when it becomes current (a few dozen entries): a push beyond it is an append, a pop takes
+// its last entry. Keys at or below the current bucket are rare (a dozen per 10^4 pushes on
+// terrain maps) and are inserted in order. Entries come out in the order of a single priority
+// queue on the same keys (equal keys aside), also for keys below the current bucket.
 
 #include <algorithm>
 #include <cstddef>
@@ -39,9 +40,9 @@ class BucketHeap {
     ++size_;
     const std::size_t b = bucketOf(f);
     if (b <= current_) {
-      std::vector<Entry>& heap = buckets_[current_];
-      heap.push_back(e);
-      std::push_heap(heap.begin(), heap.end(), Greater{});
+      // Rare (Theta*'s path 2, or a key within the current bucket): keep the order.
+      std::vector<Entry>& sorted = buckets_[current_];
+      sorted.insert(std::upper_bound(sorted.begin(), sorted.end(), e, Greater{}), e);
       return;
     }
     if (b >= buckets_.size()) buckets_.resize(b + 1);
@@ -49,22 +50,28 @@ class BucketHeap {
     buckets_[b].push_back(e);
   }
 
+  /// The entry pop() would return next if it is already at hand (nullptr when the current
+  /// bucket is empty); lets a caller prefetch what it will touch.
+  const Entry* peek() const {
+    const std::vector<Entry>& sorted = buckets_[current_];
+    return sorted.empty() ? nullptr : &sorted.back();
+  }
+
   /// The entry with the smallest key; the queue must not be empty.
   Entry pop() {
     while (buckets_[current_].empty()) {
       ++current_;
-      std::make_heap(buckets_[current_].begin(), buckets_[current_].end(), Greater{});
+      std::sort(buckets_[current_].begin(), buckets_[current_].end(), Greater{});
     }
-    std::vector<Entry>& heap = buckets_[current_];
-    std::pop_heap(heap.begin(), heap.end(), Greater{});
-    const Entry top = heap.back();
-    heap.pop_back();
+    std::vector<Entry>& sorted = buckets_[current_];
+    const Entry top = sorted.back();
+    sorted.pop_back();
     --size_;
     return top;
   }
 
  private:
-  /// Keys beyond this many buckets share the last one (which is then simply a heap).
+  /// Keys beyond this many buckets share the last one (sorted when it is reached).
   static constexpr std::size_t kMaxBuckets = 1 << 16;
 
   struct Greater {

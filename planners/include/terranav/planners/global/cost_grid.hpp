@@ -63,6 +63,7 @@ class PaddedCostField {
   std::int32_t index(int ix, int iy) const { return (ix + 1) + stride_ * (iy + 1); }
   /// Cost per metre of a cell by flat index, +inf when blocked or outside the grid.
   float at(std::int32_t index) const { return cost_[static_cast<std::size_t>(index)]; }
+  const float* data() const { return cost_.data(); }
   bool free(std::int32_t index) const { return at(index) < std::numeric_limits<float>::max(); }
   std::size_t size() const { return cost_.size(); }
 
