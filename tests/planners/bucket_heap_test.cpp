@@ -1,5 +1,5 @@
 // The grid searches' open list pops keys in the order of one priority queue, also for keys below
-// the bucket being emptied (Theta*'s path 2) and beyond the last bucket.
+// the bucket being emptied (Theta*'s path 2) and beyond the window of buckets.
 
 #include <cstring>
 #include <functional>
@@ -24,8 +24,10 @@ std::uint64_t keyOf(float f, std::uint32_t low) {
 TEST(BucketHeap, PopsInKeyOrderUnderMixedPushesAndPops) {
   std::mt19937 rng(5);
   BucketHeap open;
-  for (int query = 0; query < 3; ++query) {  // reset keeps working on a used queue
-    open.reset(10.0, 0.01);
+  // Reset keeps working on a used queue; the narrower widths make the keys span many windows of
+  // buckets, so the overflow is spread again and again.
+  for (const double width : {0.01, 1e-4, 1e-6}) {
+    open.reset(10.0, width);
     std::priority_queue<std::uint64_t, std::vector<std::uint64_t>, std::greater<>> reference;
     float last = 10.0f;
     std::uniform_real_distribution<float> rise(-0.05f, 0.3f);  // some keys below the last pop
@@ -34,12 +36,12 @@ TEST(BucketHeap, PopsInKeyOrderUnderMixedPushesAndPops) {
     for (int step = 0; step < 20000; ++step) {
       const int pushes = static_cast<int>(rng() % 3);
       for (int k = 0; k < pushes; ++k) {
-        // Mostly near the last key, now and then far beyond the last bucket or below the base.
+        // Mostly near the last key, now and then far beyond the window or below the base.
         float f = last + rise(rng);
         if (rng() % 500 == 0) f = 2000.0f + static_cast<float>(rng() % 100);
         if (rng() % 500 == 0) f = 1.0f;
         const std::uint64_t key = keyOf(f, low(rng));
-        open.push({key, 0.0f, step}, f);
+        open.push({key, f, step});
         reference.push(key);
       }
       if (!reference.empty() && rng() % 2 == 0) {

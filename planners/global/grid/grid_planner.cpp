@@ -8,13 +8,21 @@
 namespace terranav {
 namespace {
 
+std::uint32_t bitsOf(float v) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  return bits;
+}
+
 // Open-list key: f, then larger g first (deeper vertices, fewer expansions). Non-negative floats
 // order like their bit patterns, so (f, -g) packs into one integer.
 std::uint64_t heapKey(float f, float g) {
-  std::uint32_t fb, gb;
-  std::memcpy(&fb, &f, sizeof fb);
-  std::memcpy(&gb, &g, sizeof gb);
-  return (static_cast<std::uint64_t>(fb) << 32) | (0xffffffffu - gb);
+  return (static_cast<std::uint64_t>(bitsOf(f)) << 32) | (0xffffffffu - bitsOf(g));
+}
+
+// Whether an open-list entry still carries the vertex's g (a later, cheaper push supersedes it).
+bool keyHoldsG(std::uint64_t key, double g) {
+  return static_cast<std::uint32_t>(key) == 0xffffffffu - bitsOf(static_cast<float>(g));
 }
 
 constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
@@ -83,7 +91,7 @@ Eigen::Vector2d GridPlanner::center(std::int32_t cell) const {
 
 void GridPlanner::push(std::int32_t cell, double g, double h) {
   const float gf = static_cast<float>(g), f = static_cast<float>(g + h);
-  open_.push({heapKey(f, gf), gf, cell}, f);
+  open_.push({heapKey(f, gf), f, cell});
 }
 
 GridPlanResult GridPlanner::plan(GridAlgorithm algorithm, const Eigen::Vector2d& start,
@@ -161,7 +169,7 @@ GridPlanResult GridPlanner::plan(GridAlgorithm algorithm, const Eigen::Vector2d&
         __builtin_prefetch(field_.data() + row);
       }
     }
-    if (nodes_[s].stamp == closed_stamp || top.g != static_cast<float>(nodes_[s].g))
+    if (nodes_[s].stamp == closed_stamp || !keyHoldsG(top.key, nodes_[s].g))
       continue;  // stale entry
     const int sx = s % stride, sy = s / stride;
     if (lazy && nodes_[s].parent != s) {
