@@ -101,8 +101,8 @@ double PaddedCostField::centerSegmentCost(int ax, int ay, int bx, int by, double
   if (!free(cell)) return kInf;
   if (dx == 0 && dy == 0) return 0.0;
   // Walk the major axis one column of cells at a time: with |slope| <= 1 a column holds one or
-  // two cells of the segment, so each step adds both with weights chosen by masks (whether a
-  // column splits follows no pattern a branch predictor could learn).
+  // two cells of the segment, and each step adds both without a branch on whether the column
+  // splits (that follows no pattern a branch predictor could learn).
   const bool x_major = std::abs(dx) >= std::abs(dy);
   const int major = x_major ? std::abs(dx) : std::abs(dy);
   const int minor = x_major ? std::abs(dy) : std::abs(dx);
@@ -118,24 +118,28 @@ double PaddedCostField::centerSegmentCost(int ax, int ay, int bx, int by, double
                        std::sqrt(static_cast<double>(dx) * dx + static_cast<double>(dy) * dy) /
                        static_cast<double>(total);
   // Sum (cost - c_lower) * dT: the budget test is then one comparison per column against the
-  // budget less the least possible cost of the whole segment. A blocked cell (+inf, or
-  // inf * 0 = NaN when it only bounds the column) fails the test.
+  // budget less the least possible cost of the whole segment. A column of width w whose first
+  // cell c1 gives way to c2 at `cross` adds (c1 - c_lower) w + (c2 - c1) (hi - cross); without a
+  // split c2 = c1, so the second term vanishes whatever hi - cross is. A blocked cell (+inf)
+  // makes the sum +inf or NaN, and both fail the test.
   const double limit = budget / per_t - c_lower_ * static_cast<double>(total);
   double excess = 0.0;
-  std::int64_t lo = 0, hi = m;
+  std::int64_t hi = m;
   std::int64_t cross = minor > 0 ? major : std::numeric_limits<std::int64_t>::max() / 2;
   std::int32_t second = cell;
-  const auto addColumn = [&] {
-    const std::int64_t split = -static_cast<std::int64_t>(cross < hi);  // 0 or all ones
-    const std::int64_t first_end = hi + ((cross - hi) & split);
-    second = cell + (step_minor & static_cast<std::int32_t>(split));
-    excess += (static_cast<double>(at(cell)) - c_lower_) * static_cast<double>(first_end - lo) +
-              (static_cast<double>(at(second)) - c_lower_) * static_cast<double>(hi - first_end);
-    cross += cross_step & split;
+  const auto addColumn = [&](double width) {
+    const bool split = cross < hi;
+    second = split ? cell + step_minor : cell;
+    const double c1 = at(cell), c2 = at(second);
+    excess += (c1 - c_lower_) * width + (c2 - c1) * static_cast<double>(hi - cross);
+    cross += split ? cross_step : 0;
     return excess <= limit;
   };
+  // Columns 0 and `major` are half as wide (the segment starts and ends at cell centres).
+  const double half_column = static_cast<double>(m), full_column = static_cast<double>(column);
+  double width = half_column;
   for (int k = 0; k < major; ++k) {
-    if (!addColumn()) return kInf;
+    if (!addColumn(width)) return kInf;
     cell = second + step_major;
     if (cross == hi) {
       // Through a grid vertex: both cells beside it must be free.
@@ -143,11 +147,11 @@ double PaddedCostField::centerSegmentCost(int ax, int ay, int bx, int by, double
       cell += step_minor;
       cross += cross_step;
     }
-    lo = hi;
     hi += column;
+    width = full_column;
   }
   hi = total;
-  if (!addColumn()) return kInf;
+  if (!addColumn(half_column)) return kInf;
   return (excess + c_lower_ * static_cast<double>(total)) * per_t;
 }
 
