@@ -101,8 +101,7 @@ double PaddedCostField::centerSegmentCost(int ax, int ay, int bx, int by, double
   if (!free(cell)) return kInf;
   if (dx == 0 && dy == 0) return 0.0;
   // Walk the major axis one column of cells at a time: with |slope| <= 1 a column holds one or
-  // two cells of the segment, and each step adds both without a branch on whether the column
-  // splits (that follows no pattern a branch predictor could learn).
+  // two cells of the segment, and one formula adds both, split or not (below).
   const bool x_major = std::abs(dx) >= std::abs(dy);
   const int major = x_major ? std::abs(dx) : std::abs(dy);
   const int minor = x_major ? std::abs(dy) : std::abs(dx);
