@@ -18,6 +18,7 @@
 #include "benchmark_maps.hpp"
 
 #include "terranav/core/random.hpp"
+#include "terranav/core/run_info.hpp"
 #include "terranav/planners/global/grid_planner.hpp"
 #include "terranav/planners/global/terrain_planning.hpp"
 #include "terranav/terrain/map_io.hpp"
@@ -161,7 +162,9 @@ void registerAll() {
 }  // namespace terranav
 
 int main(int argc, char** argv) {
-  benchmark::AddCustomContext("terranav_build_flags", TERRANAV_BUILD_FLAGS);
+  std::printf("%s", terranav::collectRunInfo(argc, argv, TERRANAV_SOURCE_DIR, TERRANAV_BUILD_FLAGS)
+                        .markdown()
+                        .c_str());
   benchmark::Initialize(&argc, argv);
   terranav::registerAll();
   benchmark::RunSpecifiedBenchmarks();

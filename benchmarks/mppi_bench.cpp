@@ -145,9 +145,10 @@ class CapturingReporter : public benchmark::ConsoleReporter {
 }  // namespace terranav
 
 int main(int argc, char** argv) {
+  std::printf("%s", terranav::collectRunInfo(argc, argv, TERRANAV_SOURCE_DIR, TERRANAV_BUILD_FLAGS)
+                        .markdown()
+                        .c_str());
   benchmark::Initialize(&argc, argv);
-  std::printf("build flags: %s\nmachine: %s\n", TERRANAV_BUILD_FLAGS,
-              terranav::describeMachine().c_str());
   terranav::CapturingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   const auto& t = reporter.times_us;

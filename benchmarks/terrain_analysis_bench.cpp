@@ -7,15 +7,14 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
-#include <fstream>
 #include <string>
-#include <thread>
 
 #include <benchmark/benchmark.h>
 
 #include "benchmark_maps.hpp"
 
 #include "terranav/core/random.hpp"
+#include "terranav/core/run_info.hpp"
 #include "terranav/terrain/terrain_analysis.hpp"
 
 namespace terranav {
@@ -151,14 +150,6 @@ void BM_StepHeightLayer(benchmark::State& state) {
 }
 BENCHMARK(BM_StepHeightLayer)->Arg(200)->Arg(1024)->Unit(benchmark::kMillisecond);
 
-std::string cpuModel() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-  return "unknown";
-}
-
 // Minimum over a few repetitions of one call's CPU time (s) of this process (the kernels are
 // single-threaded), so other load on a shared machine does not skew the printed ratio.
 template <typename F>
@@ -202,9 +193,10 @@ void printSpeedRatio() {
 }  // namespace terranav
 
 int main(int argc, char** argv) {
-  std::printf("build flags: %s\n", TERRANAV_BUILD_FLAGS);
-  std::printf("machine: %u hardware threads (nproc), CPU %s; all kernels single-threaded\n",
-              std::thread::hardware_concurrency(), terranav::cpuModel().c_str());
+  std::printf("%s", terranav::collectRunInfo(argc, argv, TERRANAV_SOURCE_DIR, TERRANAV_BUILD_FLAGS)
+                        .markdown()
+                        .c_str());
+  std::printf("(all kernels single-threaded)\n");
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
