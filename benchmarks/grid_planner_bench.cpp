@@ -142,7 +142,30 @@ void runPlanner(benchmark::State& state, const std::string& map, GridAlgorithm a
   state.counters["expansions"] = expansions / std::max(1L, runs);
 }
 
+// What `terranav plan` and `terranav bench ompl` see: each query on a planner made for it (its
+// scratch memory not yet allocated), construction included.
+void runFirstQuery(benchmark::State& state, const std::string& map, GridAlgorithm algorithm) {
+  Workload* w = workload(map);
+  if (!w || w->queries.empty()) {
+    state.SkipWithError("map or valid queries not available (set TERRANAV_AUTHORS_DATA)");
+    return;
+  }
+  for (auto _ : state) {
+    for (const auto& [s, g] : w->queries) {
+      GridPlanner planner(w->grid);
+      benchmark::DoNotOptimize(planner.plan(algorithm, s, g).cost);
+    }
+  }
+  state.counters["s_per_query"] = benchmark::Counter(
+      static_cast<double>(w->queries.size()),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 void registerAll() {
+  // On a shared machine the fastest repetition is the one least disturbed.
+  const auto fastest = [](const std::vector<double>& v) {
+    return *std::min_element(v.begin(), v.end());
+  };
   for (const std::string map :
        {"authors_map_1", "authors_map_2", "authors_map_3", "binary_1024", "terrain_1024"}) {
     for (GridAlgorithm a :
@@ -150,11 +173,13 @@ void registerAll() {
       benchmark::RegisterBenchmark(("GridPlanner/" + map + "/" + toString(a)).c_str(),
                                    [map, a](benchmark::State& s) { runPlanner(s, map, a); })
           ->Unit(benchmark::kMillisecond)
-          // On a shared machine the fastest repetition is the one least disturbed.
-          ->ComputeStatistics("min", [](const std::vector<double>& v) {
-            return *std::min_element(v.begin(), v.end());
-          });
+          ->ComputeStatistics("min", fastest);
     }
+    benchmark::RegisterBenchmark(
+        ("GridPlanner/" + map + "/thetastar_first_query").c_str(),
+        [map](benchmark::State& s) { runFirstQuery(s, map, GridAlgorithm::kThetaStar); })
+        ->Unit(benchmark::kMillisecond)
+        ->ComputeStatistics("min", fastest);
   }
 }
 

@@ -24,9 +24,10 @@ std::uint64_t keyOf(float f, std::uint32_t low) {
 TEST(BucketHeap, PopsInKeyOrderUnderMixedPushesAndPops) {
   std::mt19937 rng(5);
   BucketHeap open;
-  // Reset keeps working on a used queue; the narrower widths make the keys span many windows of
-  // buckets, so the overflow is spread again and again.
-  for (const double width : {0.01, 1e-4, 1e-6}) {
+  // Reset keeps working on a used queue. The widest buckets hold dozens of entries (several
+  // chunks each); the narrower widths make the keys span many windows of buckets, so the
+  // overflow is spread again and again.
+  for (const double width : {1.0, 0.01, 1e-4, 1e-6}) {
     open.reset(10.0, width);
     std::priority_queue<std::uint64_t, std::vector<std::uint64_t>, std::greater<>> reference;
     float last = 10.0f;

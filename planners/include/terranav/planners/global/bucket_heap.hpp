@@ -77,6 +77,7 @@ class BucketHeap {
  private:
   static constexpr std::size_t kWindow = 1 << 16;
   static constexpr std::size_t kOverflow = kWindow;  ///< bucketOf's answer beyond the window
+  static constexpr std::size_t kFirstCapacity = 16;   ///< two dozen entries fill a bucket here
 
   struct Greater {
     bool operator()(const Entry& a, const Entry& b) const { return a.key > b.key; }
@@ -95,7 +96,10 @@ class BucketHeap {
     }
     if (b >= buckets_.size()) buckets_.resize(b + 1);
     used_ = std::max(used_, b + 1);
-    buckets_[b].push_back(e);
+    std::vector<Entry>& bucket = buckets_[b];
+    // A fresh planner's first query would otherwise grow every bucket from one entry up.
+    if (bucket.capacity() == 0) bucket.reserve(kFirstCapacity);
+    bucket.push_back(e);
   }
 
   /// Every bucket is empty and entries remain: a new window starts at the least overflow key.
