@@ -77,7 +77,7 @@ class BucketHeap {
  private:
   static constexpr std::size_t kWindow = 1 << 16;
   static constexpr std::size_t kOverflow = kWindow;  ///< bucketOf's answer beyond the window
-  static constexpr std::size_t kFirstCapacity = 16;   ///< two dozen entries fill a bucket here
+  static constexpr std::size_t kFirstCapacity = 16;  ///< buckets hold ~24 on the terrain maps
 
   struct Greater {
     bool operator()(const Entry& a, const Entry& b) const { return a.key > b.key; }
