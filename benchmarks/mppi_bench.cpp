@@ -126,6 +126,9 @@ BENCHMARK(BM_ControlStepAuthorsSTReference)->Unit(benchmark::kMicrosecond)->MinT
 /// Keeps each benchmark's CPU time per iteration (microseconds) for the ratios.
 class CapturingReporter : public benchmark::ConsoleReporter {
  public:
+  // The base's default forces colour codes even into a file.
+  CapturingReporter() : ConsoleReporter(OO_Tabular) {}
+
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs) {
       if (r.run_type == Run::RT_Iteration) {
