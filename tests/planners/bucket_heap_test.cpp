@@ -51,7 +51,9 @@ TEST(BucketHeap, PopsInKeyOrderUnderMixedPushesAndPops) {
         if (next) ++peeked;
         const std::uint64_t peeked_key = next ? next->key : 0;
         const BucketHeap::Entry e = open.pop();
-        if (next) ASSERT_EQ(peeked_key, e.key) << "peek before pop " << pops;
+        if (next) {
+          ASSERT_EQ(peeked_key, e.key) << "peek before pop " << pops;
+        }
         ASSERT_EQ(e.key, reference.top()) << "pop " << pops;
         reference.pop();
         std::uint32_t bits = static_cast<std::uint32_t>(e.key >> 32);

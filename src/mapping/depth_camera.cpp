@@ -1,0 +1,96 @@
+#include "terranav/mapping/depth_camera.hpp"
+
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "terranav/core/error.hpp"
+
+namespace terranav {
+namespace {
+
+// Height of the surface under p, or nullopt off the map or over unknown cells.
+std::optional<double> surfaceAt(const ElevationMap& map, const Eigen::Vector3d& p) {
+  return map.heightAt(p.head<2>());
+}
+
+}  // namespace
+
+void DepthCameraParams::validate(const char* source) const {
+  TERRANAV_REQUIRE(width_px > 0 && width_px <= 4096, source, "width_px",
+                   "must be between 1 and 4096", toText(width_px));
+  TERRANAV_REQUIRE(height_px > 0 && height_px <= 4096, source, "height_px",
+                   "must be between 1 and 4096", toText(height_px));
+  TERRANAV_REQUIRE(
+      std::isfinite(horizontal_fov_rad) && horizontal_fov_rad > 0.0 && horizontal_fov_rad < M_PI,
+      source, "horizontal_fov_rad", "must be in (0, pi)", toText(horizontal_fov_rad));
+  TERRANAV_REQUIRE(
+      std::isfinite(vertical_fov_rad) && vertical_fov_rad > 0.0 && vertical_fov_rad < M_PI, source,
+      "vertical_fov_rad", "must be in (0, pi)", toText(vertical_fov_rad));
+  TERRANAV_REQUIRE(std::isfinite(min_range_m) && min_range_m >= 0.0, source, "min_range_m",
+                   "must be zero or positive", toText(min_range_m));
+  TERRANAV_REQUIRE(std::isfinite(max_range_m) && max_range_m > min_range_m, source, "max_range_m",
+                   "must be finite and above min_range_m", toText(max_range_m));
+  noise.validate(source);
+}
+
+DepthCamera::DepthCamera(DepthCameraParams params) : params_(params) { params_.validate(); }
+
+PointCloud DepthCamera::capture(const ElevationMap& truth, const Eigen::Isometry3d& camera_in_map,
+                                RandomEngine& rng) const {
+  const DepthCameraParams& c = params_;
+  PointCloud cloud;
+  cloud.origin = camera_in_map.translation();
+  cloud.points.resize(3, static_cast<Eigen::Index>(c.width_px) * c.height_px);
+  Eigen::Index count = 0;
+  // Half a cell per step finds every crossing of a surface that is smooth at the cell scale;
+  // bisection then places the hit well below a millimetre.
+  const double step = 0.5 * truth.resolution();
+  const double tan_h = std::tan(0.5 * c.horizontal_fov_rad),
+               tan_v = std::tan(0.5 * c.vertical_fov_rad);
+  Eigen::ArrayXf noise(c.width_px);
+  for (int row = 0; row < c.height_px; ++row) {
+    rng.fillNormal(noise);  // one draw per pixel, whether or not its ray hits
+    for (int col = 0; col < c.width_px; ++col) {
+      // Pinhole grid: image-plane coordinates at pixel centres, +y to the left, +z up.
+      const double u = c.width_px == 1 ? 0.0 : 1.0 - 2.0 * (col + 0.5) / c.width_px;
+      const double v = c.height_px == 1 ? 0.0 : 1.0 - 2.0 * (row + 0.5) / c.height_px;
+      const Eigen::Vector3d dir =
+          camera_in_map.linear() * Eigen::Vector3d(1.0, u * tan_h, v * tan_v).normalized();
+      const Eigen::Vector3d& o = cloud.origin;
+      double t_above = c.min_range_m;
+      const auto h0 = surfaceAt(truth, o + t_above * dir);
+      if (!h0 || (o + t_above * dir).z() < *h0) continue;  // starts under or beyond the terrain
+      std::optional<double> hit;
+      for (double t = t_above + step; t <= c.max_range_m + step; t += step) {
+        const double tt = std::min(t, c.max_range_m);
+        const Eigen::Vector3d p = o + tt * dir;
+        const auto h = surfaceAt(truth, p);
+        if (!h) break;  // left the map or reached unknown cells
+        if (p.z() < *h) {
+          double lo = t_above, hi = tt;
+          for (int k = 0; k < 30; ++k) {
+            const double mid = 0.5 * (lo + hi);
+            const Eigen::Vector3d q = o + mid * dir;
+            const auto hq = surfaceAt(truth, q);
+            if (hq && q.z() < *hq)
+              hi = mid;
+            else
+              lo = mid;
+          }
+          hit = 0.5 * (lo + hi);
+          break;
+        }
+        t_above = tt;
+        if (tt >= c.max_range_m) break;
+      }
+      if (!hit) continue;
+      const double range = *hit + c.noise.sigma(*hit) * static_cast<double>(noise(col));
+      cloud.points.col(count++) = (o + range * dir).cast<float>();
+    }
+  }
+  cloud.points.conservativeResize(3, count);
+  return cloud;
+}
+
+}  // namespace terranav
