@@ -81,11 +81,6 @@ struct RunRow {
   bool crashed = false;  ///< the planner killed its experiment's process (no metrics)
 };
 
-std::string sourceDirDefault() {
-  const char* env = std::getenv("TERRANAV_SOURCE_DIR");
-  return env && *env ? env : ".";
-}
-
 // Up to `count` tasks spread evenly over the task list whose start and goal are valid at every
 // heading (so the grid planners, whose robot turns in place, accept them too).
 std::vector<NavTask> pickQueries(const TerrainPlanningContext& ctx,
@@ -541,15 +536,7 @@ void runBenchOmpl(const BenchOmplOptions& o_in) {
   if (!o_in.planners.empty()) args.insert(args.end(), {"--planners", io::joined(o.planners, ",")});
   args.push_back("--scenarios");
   for (const auto& s : o.scenarios) args.push_back(s);
-  std::vector<const char*> argv;
-  for (const auto& a : args) argv.push_back(a.c_str());
-  const RunInfo info = collectRunInfo(static_cast<int>(argv.size()), argv.data(), o.source_dir,
-#ifdef NDEBUG
-                                      "release"
-#else
-                                      "debug"
-#endif
-  );
+  const RunInfo info = commandRunInfo(args, o.source_dir);
 
   // Every map first, so that the progress lines can count all experiments.
   std::vector<std::unique_ptr<BenchMap>> maps;

@@ -1,7 +1,6 @@
 // terranav bench table1: the paper's Table 1 experiment (MPPI with the Slope-Roughness and
 // Slope-Traversability cost functions on the authors' maps and their procedural versions).
 
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -16,25 +15,7 @@
 
 namespace terranav::apps {
 
-namespace {
-
-const char* compiledFlags() {
-#if defined(__AVX2__)
-  return "optimised build with AVX2 (-march=native)";
-#elif defined(__OPTIMIZE__)
-  return "optimised build without -march=native";
-#else
-  return "unoptimised build";
-#endif
-}
-
-/// Repository root for scenarios/: $TERRANAV_SOURCE_DIR, else the working directory.
-std::string sourceDirDefault() {
-  const char* env = std::getenv("TERRANAV_SOURCE_DIR");
-  return env && *env ? env : ".";
-}
-
-}  // namespace
+namespace {}  // namespace
 
 void addBenchTable1Command(CLI::App& app) {
   struct State {
@@ -73,10 +54,7 @@ void addBenchTable1Command(CLI::App& app) {
     if (!o.methods.empty()) args.insert(args.end(), {"--methods", io::joined(o.methods, ",")});
     if (o.tasks > 0) args.insert(args.end(), {"--tasks", std::to_string(o.tasks)});
     args.insert(args.end(), {"--seed", std::to_string(o.seed), "--output", o.output_dir});
-    std::vector<const char*> argv;
-    for (const auto& a : args) argv.push_back(a.c_str());
-    o.run_info =
-        collectRunInfo(static_cast<int>(argv.size()), argv.data(), o.source_dir, compiledFlags());
+    o.run_info = commandRunInfo(args, o.source_dir);
     const Table1Summary s = runTable1(o, std::cerr);
     std::cout << s.markdown;
   });

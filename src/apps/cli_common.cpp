@@ -7,8 +7,11 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
+#include <vector>
 
 #include "terranav/core/error.hpp"
+#include "terranav/core/text_io.hpp"
 
 namespace terranav::apps {
 
@@ -38,6 +41,41 @@ Scenario loadInput(const std::string& path, const std::string& authors_data_dir,
   ScenarioContext context;
   context.authors_data_dir = authors_data_dir;
   return loadMapOrScenario(path, context);
+}
+
+Pose2 parsePose(const std::string& text, const std::string& command, const char* option,
+                bool& yaw_given) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    double d = 0.0;
+    TERRANAV_REQUIRE(io::parseNumber(item, d), command, option,
+                     "expected x,y or x,y,yaw (numbers in metres and radians)", text);
+    v.push_back(d);
+  }
+  TERRANAV_REQUIRE(v.size() == 2 || v.size() == 3, command, option,
+                   "expected x,y or x,y,yaw (numbers in metres and radians)", text);
+  yaw_given = v.size() == 3;
+  return {v[0], v[1], yaw_given ? v[2] : 0.0};
+}
+
+std::string sourceDirDefault() {
+  const char* env = std::getenv("TERRANAV_SOURCE_DIR");
+  return env && *env ? env : ".";
+}
+
+RunInfo commandRunInfo(const std::vector<std::string>& args, const std::string& source_dir) {
+#if defined(__AVX2__)
+  const char* flags = "optimised build with AVX2 (-march=native)";
+#elif defined(__OPTIMIZE__)
+  const char* flags = "optimised build without -march=native";
+#else
+  const char* flags = "unoptimised build";
+#endif
+  std::vector<const char*> argv;
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  return collectRunInfo(static_cast<int>(argv.size()), argv.data(), source_dir, flags);
 }
 
 std::string displayName(const Scenario& scenario, const std::string& path) {

@@ -8,9 +8,11 @@
 #include <iosfwd>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "terranav/core/run_info.hpp"
 #include "terranav/terrain/scenario.hpp"
 
 namespace terranav::apps {
@@ -35,6 +37,18 @@ CLI::Option* addAuthorsDataOption(CLI::App& command, std::string& dir);
 /// from when it is missing.
 Scenario loadInput(const std::string& path, const std::string& authors_data_dir,
                    const std::string& option = "MAP_OR_SCENARIO");
+
+/// Parses "x,y" or "x,y,yaw" (metres, radians); InputError names the command, option and text.
+Pose2 parsePose(const std::string& text, const std::string& command, const char* option,
+                bool& yaw_given);
+
+/// Repository root for scenarios/ and for the git revision of results: $TERRANAV_SOURCE_DIR,
+/// else the working directory.
+std::string sourceDirDefault();
+
+/// Provenance for a command's results: its canonical command line `args`, the git revision of
+/// source_dir, the machine and how this program was compiled.
+RunInfo commandRunInfo(const std::vector<std::string>& args, const std::string& source_dir);
 
 /// A display name for a loaded input: the scenario name, else the file name without folder.
 std::string displayName(const Scenario& scenario, const std::string& path);

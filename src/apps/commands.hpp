@@ -17,6 +17,8 @@ void addBenchTable1Command(CLI::App& app);
 
 /// `terranav plan`: one global planning query (grid or OMPL planner), printed and rendered.
 void addPlanCommand(CLI::App& app);
+/// `terranav map`: elevation mapping from simulated depth scans, compared with the ground truth.
+void addMapCommand(CLI::App& app);
 /// `terranav bench ompl`: OMPL benchmark of every registered planner on the authors' maps.
 void addBenchOmplCommand(CLI::App& app);
 

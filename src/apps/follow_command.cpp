@@ -1,6 +1,5 @@
 // terranav follow: one task of a scenario with an MPPI controller preset, rendered as a figure.
 
-#include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -20,12 +19,6 @@
 namespace terranav::apps {
 
 namespace {
-
-/// Repository root for scenarios/: $TERRANAV_SOURCE_DIR, else the working directory.
-std::string sourceDirDefault() {
-  const char* env = std::getenv("TERRANAV_SOURCE_DIR");
-  return env && *env ? env : ".";
-}
 
 struct FollowCommandOptions {
   std::string input;

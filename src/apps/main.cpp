@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   terranav::apps::addFollowCommand(app);
   terranav::apps::addBenchTable1Command(app);
   terranav::apps::addPlanCommand(app);
+  terranav::apps::addMapCommand(app);
   terranav::apps::addBenchOmplCommand(app);
   return terranav::apps::runApp(app, argc, argv);
 }

@@ -39,23 +39,6 @@ struct PlanCommandOptions {
   std::uint32_t seed = 1;
 };
 
-/// Parses "x,y" or "x,y,yaw"; InputError names the option and the text.
-Pose2 parsePose(const std::string& text, const char* option, bool& yaw_given) {
-  std::vector<double> v;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    double d = 0.0;
-    TERRANAV_REQUIRE(io::parseNumber(item, d), "plan", option,
-                     "expected x,y or x,y,yaw (numbers in metres and radians)", text);
-    v.push_back(d);
-  }
-  TERRANAV_REQUIRE(v.size() == 2 || v.size() == 3, "plan", option,
-                   "expected x,y or x,y,yaw (numbers in metres and radians)", text);
-  yaw_given = v.size() == 3;
-  return {v[0], v[1], yaw_given ? v[2] : 0.0};
-}
-
 // The result travels from the planning child to the parent as text: a header line, then the
 // poses; doubles with 17 digits, so the parent prints and writes what the child computed.
 std::string serialize(const PlanResult& r) {
@@ -137,8 +120,8 @@ void runPlan(const PlanCommandOptions& o) {
   } else {
     TERRANAV_REQUIRE(!o.start.empty() && !o.goal.empty(), "plan", "--start/--goal",
                      "both are required unless --task is given", o.start + " " + o.goal);
-    request.start = parsePose(o.start, "--start", request.start_yaw_given);
-    request.goal = parsePose(o.goal, "--goal", request.goal_yaw_given);
+    request.start = parsePose(o.start, "plan", "--start", request.start_yaw_given);
+    request.goal = parsePose(o.goal, "plan", "--goal", request.goal_yaw_given);
   }
   std::unique_ptr<ConfigNode> all_params, params;
   if (!o.params_file.empty()) {

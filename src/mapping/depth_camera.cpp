@@ -7,15 +7,6 @@
 #include "terranav/core/error.hpp"
 
 namespace terranav {
-namespace {
-
-// Height of the surface under p, or nullopt off the map or over unknown cells.
-std::optional<double> surfaceAt(const ElevationMap& map, const Eigen::Vector3d& p) {
-  return map.heightAt(p.head<2>());
-}
-
-}  // namespace
-
 void DepthCameraParams::validate(const char* source) const {
   TERRANAV_REQUIRE(width_px > 0 && width_px <= 4096, source, "width_px",
                    "must be between 1 and 4096", toText(width_px));
@@ -43,9 +34,13 @@ PointCloud DepthCamera::capture(const ElevationMap& truth, const Eigen::Isometry
   cloud.origin = camera_in_map.translation();
   cloud.points.resize(3, static_cast<Eigen::Index>(c.width_px) * c.height_px);
   Eigen::Index count = 0;
-  // Half a cell per step finds every crossing of a surface that is smooth at the cell scale;
-  // bisection then places the hit well below a millimetre.
+  // The surface is the map's columns: each cell a flat top at its height, walls between cells.
+  // Half a cell per step finds every column a ray enters for at least that long; bisection then
+  // places the hit within a nanometre, and it is moved a thousandth of a cell into the column,
+  // so a point on a wall belongs to the cell whose wall it is.
   const double step = 0.5 * truth.resolution();
+  // Far enough inside that the point's float coordinates stay in that cell.
+  const double inside = 1e-3 * truth.resolution();
   const double tan_h = std::tan(0.5 * c.horizontal_fov_rad),
                tan_v = std::tan(0.5 * c.vertical_fov_rad);
   Eigen::ArrayXf noise(c.width_px);
@@ -59,26 +54,26 @@ PointCloud DepthCamera::capture(const ElevationMap& truth, const Eigen::Isometry
           camera_in_map.linear() * Eigen::Vector3d(1.0, u * tan_h, v * tan_v).normalized();
       const Eigen::Vector3d& o = cloud.origin;
       double t_above = c.min_range_m;
-      const auto h0 = surfaceAt(truth, o + t_above * dir);
+      const auto h0 = truth.cellHeightAt((o + t_above * dir).head<2>());
       if (!h0 || (o + t_above * dir).z() < *h0) continue;  // starts under or beyond the terrain
       std::optional<double> hit;
       for (double t = t_above + step; t <= c.max_range_m + step; t += step) {
         const double tt = std::min(t, c.max_range_m);
         const Eigen::Vector3d p = o + tt * dir;
-        const auto h = surfaceAt(truth, p);
+        const auto h = truth.cellHeightAt(p.head<2>());
         if (!h) break;  // left the map or reached unknown cells
         if (p.z() < *h) {
           double lo = t_above, hi = tt;
           for (int k = 0; k < 30; ++k) {
             const double mid = 0.5 * (lo + hi);
             const Eigen::Vector3d q = o + mid * dir;
-            const auto hq = surfaceAt(truth, q);
+            const auto hq = truth.cellHeightAt(q.head<2>());
             if (hq && q.z() < *hq)
               hi = mid;
             else
               lo = mid;
           }
-          hit = 0.5 * (lo + hi);
+          hit = hi + inside;
           break;
         }
         t_above = tt;

@@ -26,6 +26,7 @@ set(_cases
   error_bad_path_csv
   plan
   plan_params
+  map
   bench_ompl
   authors_map_1)
 foreach(_case ${_cases})

@@ -433,6 +433,39 @@ elseif(CASE STREQUAL "bench_ompl")
   run(2 bench ompl --scenarios tasks.yaml --runs 0 --output-dir out)
   expect_one_error_line("--runs" "0")
 
+elseif(CASE STREQUAL "map")
+  # Scans along the task's line over flat ground with a block: the fused map matches the truth.
+  write_task_scenario("${WORK_DIR}/tasks.yaml")
+  # The camera 1 m up sees the block's top as well as the ground.
+  run(0 map tasks.yaml --scans 4 --camera-height 1.0 -o fused.asc --png fused.png
+      --summary fused.md)
+  expect_out("4 scans from" "scan 4/4: " "known cells" "RMS" "wrote fused.md")
+  string(REGEX MATCH "95th percentile ([0-9.]+) mm" _ "${RUN_OUT}")
+  if(NOT CMAKE_MATCH_1 OR CMAKE_MATCH_1 GREATER 10)
+    message(FATAL_ERROR "95th percentile height error '${CMAKE_MATCH_1}' mm is missing or above "
+                        "10 mm:\n${RUN_OUT}")
+  endif()
+  expect_png("${WORK_DIR}/fused.png" 5000)
+  file(READ "${WORK_DIR}/fused.asc" asc)
+  expect_contains("${asc}" "fused.asc" "ncols" "NODATA_value")
+  file(READ "${WORK_DIR}/fused.md" md)
+  expect_contains("${md}" "fused.md" "- command: `terranav map tasks.yaml --task 0 --scans 4 --camera-height 1"
+                  "- git revision:" "| known cells |")
+  # The same seed gives the same map.
+  run(0 map tasks.yaml --scans 4 --camera-height 1.0 -o again.asc)
+  file(READ "${WORK_DIR}/again.asc" again)
+  if(NOT asc STREQUAL again)
+    message(FATAL_ERROR "two runs with the same seed wrote different maps")
+  endif()
+  run(2 map tasks.yaml --scans 0)
+  expect_one_error_line("--scans" "0")
+  run(2 map tasks.yaml --start 9.0,1.5 --goal 1.0,1.5)
+  expect_one_error_line("tasks.yaml" "--start" "9,1.5")
+  run(2 map tasks.yaml --camera-pitch 2)
+  expect_one_error_line("--camera-pitch" "2")
+  run(2 map tasks.yaml --task 99)
+  expect_one_error_line("tasks.yaml" "--task" "99")
+
 elseif(CASE STREQUAL "plan_params")
   write_task_scenario("${WORK_DIR}/tasks.yaml")
   set(plan plan tasks.yaml --planner rrtconnect --task 0 --time-limit 0.2)

@@ -1,5 +1,5 @@
-// DepthCamera: exact hits on analytic terrain without noise, the field of view and range limits,
-// misses off the map, and determinism for a seed.
+// DepthCamera: exact hits on the columns of analytic terrain without noise, the field of view and
+// range limits, misses off the map, and determinism for a seed.
 
 #include <cmath>
 
@@ -43,14 +43,21 @@ TEST(DepthCamera, HitsATiltedPlaneExactlyWithoutNoise) {
   RandomEngine rng(1);
   const PointCloud cloud = camera.capture(map, cameraAt(2.0, 5.0, 1.0, 0.6), rng);
   ASSERT_GT(cloud.size(), 0.9 * 80 * 60);  // looking down at the plane: nearly every ray hits
+  long on_tops = 0;
   for (long i = 0; i < cloud.size(); ++i) {
     const Eigen::Vector3d p = cloud.points.col(i).cast<double>();
-    ASSERT_NEAR(p.z(), 0.1 * p.x(), 1e-4) << "point " << i;
+    // On its cell's column: the flat top, or the wall down to the next lower cell (one
+    // 5 cm step of a 0.1 slope).
+    const double top = *map.cellHeightAt(p.head<2>());
+    ASSERT_LE(p.z(), top) << "point " << i;
+    ASSERT_GE(p.z(), top - 0.005 - 1e-5) << "point " << i;
+    on_tops += p.z() > top - 1e-4;  // hits are placed a thousandth of a cell inside
     const double range = (p - cloud.origin).norm();
     EXPECT_GE(range, 0.3 - 1e-6);
     EXPECT_LE(range, 4.0 + 1e-6);
     EXPECT_GT(p.x(), 2.0);  // in front of the camera
   }
+  EXPECT_GT(on_tops, cloud.size() / 2);
 }
 
 TEST(DepthCamera, SeesNothingAboveTheHorizonOrOffTheMap) {

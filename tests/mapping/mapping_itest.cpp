@@ -53,8 +53,8 @@ TEST(Mapping, RebuildsTheTerrainACameraSawWithinItsNoise) {
   ASSERT_GT(known, 2000);  // the camera saw a good part of the strip ahead
   // A cell's height is its points' heights, which scatter within the cell by the local slope.
   EXPECT_LT(std::sqrt(sum2 / known), 0.02);
-  // The box top is in the map at its height (its edge cells are excluded: the camera's surface
-  // interpolates between cell centres, so it sees a box's edge as a one-cell ramp).
+  // The box top is in the map at its height (its edge cells are excluded: where the camera saw
+  // only their wall, they hold the top of what it saw).
   long box_known = 0;
   for (int iy = 91; iy < 99; ++iy)
     for (int ix = 96; ix < 104; ++ix)

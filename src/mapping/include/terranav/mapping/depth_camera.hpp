@@ -1,7 +1,8 @@
 #pragma once
 // Simulated depth camera over a ground-truth elevation map: a pinhole grid of rays, each marched
-// through the height field until it passes below the surface and refined by bisection; the range
-// gets Gaussian noise sigma(range) along the ray. The point cloud it returns feeds
+// through the map's columns (every cell a flat top at its height; steps and boxes keep their
+// walls) until it passes below the surface and refined by bisection; the range gets Gaussian
+// noise sigma(range) along the ray. The point cloud it returns feeds
 // ElevationMapper in simulation and tests.
 
 #include <Eigen/Geometry>
