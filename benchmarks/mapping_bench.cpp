@@ -1,0 +1,84 @@
+// Speed of elevation mapping: fusing points into the map (per point) and the simulated depth
+// camera (per scan), on a 10 m x 10 m wavy map at 5 cm, one core. DESIGN.md's closed loop maps
+// at about 1 Hz, so a scan and its fusion must stay far below a second.
+
+#include <cstdio>
+
+#include <benchmark/benchmark.h>
+
+#include "benchmark_maps.hpp"
+
+#include "terranav/core/random.hpp"
+#include "terranav/core/run_info.hpp"
+#include "terranav/mapping/depth_camera.hpp"
+#include "terranav/mapping/elevation_mapper.hpp"
+
+namespace terranav {
+namespace {
+
+const ElevationMap& truth() {
+  static const ElevationMap map = [] {
+    RandomEngine rng(11);
+    return wavyBenchmarkMap(200, WavyMapAmplitudes{}, rng);
+  }();
+  return map;
+}
+
+// The camera 0.5 m above the middle of the map, looking along +x, pitched 0.45 rad down.
+Eigen::Isometry3d cameraPose() {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(3.0, 5.0, *truth().heightAt({3.0, 5.0}) + 0.5);
+  pose.linear() = Eigen::AngleAxisd(0.45, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  return pose;
+}
+
+void BM_CaptureScan(benchmark::State& state) {
+  DepthCameraParams params;
+  params.width_px = static_cast<int>(state.range(0));
+  params.height_px = params.width_px * 3 / 4;
+  const DepthCamera camera(params);
+  RandomEngine rng(1);
+  long points = 0;
+  for (auto _ : state) {
+    const PointCloud cloud = camera.capture(truth(), cameraPose(), rng);
+    points = cloud.size();
+    benchmark::DoNotOptimize(cloud.points.data());
+  }
+  state.counters["points"] = static_cast<double>(points);
+  state.counters["s_per_ray"] = benchmark::Counter(
+      static_cast<double>(params.width_px) * params.height_px,
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_CaptureScan)->Arg(80)->Arg(320)->Unit(benchmark::kMillisecond);
+
+void BM_IntegrateScan(benchmark::State& state) {
+  DepthCameraParams params;
+  params.width_px = 320;
+  params.height_px = 240;
+  RandomEngine rng(1);
+  const PointCloud cloud = DepthCamera(params).capture(truth(), cameraPose(), rng);
+  ElevationMapper mapper(truth().geometry());
+  for (auto _ : state) {
+    const IntegrationSummary s = mapper.integrate(cloud);
+    benchmark::DoNotOptimize(s.fused);
+  }
+  state.counters["points"] = static_cast<double>(cloud.size());
+  state.counters["s_per_point"] = benchmark::Counter(
+      static_cast<double>(cloud.size()),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_IntegrateScan)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace terranav
+
+int main(int argc, char** argv) {
+  std::printf("%s", terranav::collectRunInfo(argc, argv, TERRANAV_SOURCE_DIR, TERRANAV_BUILD_FLAGS)
+                        .markdown()
+                        .c_str());
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
