@@ -19,6 +19,8 @@ void addBenchTable1Command(CLI::App& app);
 void addPlanCommand(CLI::App& app);
 /// `terranav map`: elevation mapping from simulated depth scans, compared with the ground truth.
 void addMapCommand(CLI::App& app);
+/// `terranav fuse`: an elevation map from point cloud files.
+void addFuseCommand(CLI::App& app);
 /// `terranav bench ompl`: OMPL benchmark of every registered planner on the authors' maps.
 void addBenchOmplCommand(CLI::App& app);
 

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   terranav::apps::addBenchTable1Command(app);
   terranav::apps::addPlanCommand(app);
   terranav::apps::addMapCommand(app);
+  terranav::apps::addFuseCommand(app);
   terranav::apps::addBenchOmplCommand(app);
   return terranav::apps::runApp(app, argc, argv);
 }

@@ -18,6 +18,7 @@
 #include "terranav/core/error.hpp"
 #include "terranav/mapping/depth_camera.hpp"
 #include "terranav/mapping/elevation_mapper.hpp"
+#include "terranav/mapping/point_cloud_io.hpp"
 #include "terranav/viz/map_figure.hpp"
 
 namespace terranav::apps {
@@ -36,6 +37,7 @@ struct MapCommandOptions {
   std::string output;
   std::string png;
   std::string summary;
+  std::string clouds_dir;
 };
 
 // How well the fused map matches the ground truth over the cells both know.
@@ -141,7 +143,13 @@ void runMap(const MapCommandOptions& o) {
                      Eigen::AngleAxisd(o.camera_pitch_rad, Eigen::Vector3d::UnitY()))
                         .toRotationMatrix();
     if (k > 0) mapper.addMotionVariance(o.motion_sigma_m * o.motion_sigma_m);
-    const IntegrationSummary summary = mapper.integrate(camera.capture(truth, pose, rng));
+    const PointCloud cloud = camera.capture(truth, pose, rng);
+    if (!o.clouds_dir.empty() && cloud.size() > 0) {  // an empty cloud file is bad input
+      std::ostringstream name;
+      name << o.clouds_dir << "/scan_" << std::setw(3) << std::setfill('0') << k + 1 << ".pcd";
+      savePointCloud(cloud, name.str());
+    }
+    const IntegrationSummary summary = mapper.integrate(cloud);
     std::cout << "scan " << k + 1 << "/" << o.scans << ": " << summary.toString() << "\n";
     scan_poses.push_back({xy.x(), xy.y(), yaw});
   }
@@ -238,6 +246,9 @@ void addMapCommand(CLI::App& app) {
   cmd->add_option("--output,-o", o->output, "Write the fused map (.asc, .png + .yaml or .xml)");
   cmd->add_option("--png", o->png, "Render the fused map into this PNG");
   cmd->add_option("--summary", o->summary, "Write a Markdown summary with provenance");
+  cmd->add_option(
+      "--save-clouds", o->clouds_dir,
+      "Write each scan that saw something as DIR/scan_NNN.pcd (for terranav fuse); DIR must exist");
   cmd->callback([o] { runMap(*o); });
 }
 

@@ -27,6 +27,7 @@ set(_cases
   plan
   plan_params
   map
+  fuse
   bench_ompl
   authors_map_1)
 foreach(_case ${_cases})
