@@ -36,10 +36,10 @@ PointCloud DepthCamera::capture(const ElevationMap& truth, const Eigen::Isometry
   Eigen::Index count = 0;
   // The surface is the map's columns: each cell a flat top at its height, walls between cells.
   // Half a cell per step finds every column a ray enters for at least that long; bisection then
-  // places the hit within a nanometre, and it is moved a thousandth of a cell into the column,
-  // so a point on a wall belongs to the cell whose wall it is.
+  // places the hit within a nanometre, and it is moved a thousandth of a cell into the column
+  // (more than float rounding of the coordinates), so a point on a wall belongs to the wall's
+  // cell.
   const double step = 0.5 * truth.resolution();
-  // Far enough inside that the point's float coordinates stay in that cell.
   const double inside = 1e-3 * truth.resolution();
   const double tan_h = std::tan(0.5 * c.horizontal_fov_rad),
                tan_v = std::tan(0.5 * c.vertical_fov_rad);
