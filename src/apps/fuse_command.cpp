@@ -28,7 +28,8 @@ struct FuseCommandOptions {
   std::string png;
   std::string sensor;
   double resolution_m = 0.05;
-  double max_range_m = 4.0;
+  std::string mapper_params;
+  double max_range_m = -1.0;  ///< negative: from the parameters
   long max_points = 50'000'000;
 };
 
@@ -87,8 +88,11 @@ void runFuse(const FuseCommandOptions& o) {
     if (sensor) clouds.back().origin = *sensor;
   }
   ElevationMapperParams params;
-  params.max_range_m = o.max_range_m;
-  params.validate("--max-range");
+  if (!o.mapper_params.empty()) params = loadElevationMapperParams(o.mapper_params);
+  if (o.max_range_m >= 0.0) {
+    params.max_range_m = o.max_range_m;
+    params.validate("--max-range");
+  }
   ElevationMapper mapper(boundingGeometry(clouds, o.resolution_m), params);
   const GridGeometry& g = mapper.map().geometry();
   std::cout << "map " << g.size_x << " x " << g.size_y << " cells at " << g.resolution
@@ -120,7 +124,11 @@ void addFuseCommand(CLI::App& app) {
   cmd->add_option("--sensor", o->sensor,
                   "Sensor position x,y,z for every cloud (needed for .xyz; overrides a PCD "
                   "VIEWPOINT)");
-  cmd->add_option("--max-range", o->max_range_m, "Farthest point kept, m")->capture_default_str();
+  cmd->add_option(
+      "--mapper-params", o->mapper_params,
+      "YAML file of mapper parameters (noise, ranges, thresholds; src/mapping/README.md)");
+  cmd->add_option("--max-range", o->max_range_m,
+                  "Farthest point kept, m (default: the parameters' max_range_m, 4 m)");
   cmd->add_option("--max-points", o->max_points, "Refuse clouds with more points than this")
       ->capture_default_str();
   cmd->add_option("--png", o->png, "Render the fused map into this PNG");

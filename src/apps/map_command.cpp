@@ -38,6 +38,7 @@ struct MapCommandOptions {
   std::string png;
   std::string summary;
   std::string clouds_dir;
+  std::string mapper_params;
 };
 
 // How well the fused map matches the ground truth over the cells both know.
@@ -125,7 +126,9 @@ void runMap(const MapCommandOptions& o) {
   const double yaw = (b - a).squaredNorm() > 0 ? std::atan2(b.y() - a.y(), b.x() - a.x()) : 0.0;
 
   const DepthCamera camera;
-  ElevationMapper mapper(truth.geometry());
+  ElevationMapper mapper(truth.geometry(), o.mapper_params.empty()
+                                               ? ElevationMapperParams{}
+                                               : loadElevationMapperParams(o.mapper_params));
   RandomEngine rng(o.seed);
   Path scan_poses;
   std::cout << displayName(scenario, o.input) << ": " << o.scans << " scans from (" << a.x() << ", "
@@ -199,6 +202,7 @@ void runMap(const MapCommandOptions& o) {
                 {"--scans", std::to_string(o.scans), "--camera-height", toText(o.camera_height_m),
                  "--camera-pitch", toText(o.camera_pitch_rad), "--motion-sigma",
                  toText(o.motion_sigma_m), "--seed", std::to_string(o.seed)});
+    if (!o.mapper_params.empty()) args.insert(args.end(), {"--mapper-params", o.mapper_params});
     const RunInfo info = commandRunInfo(args, sourceDirDefault());
     std::ostringstream md;
     md << "# Elevation mapping: " << displayName(scenario, o.input) << "\n\n"

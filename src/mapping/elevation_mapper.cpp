@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "terranav/core/error.hpp"
+#include "terranav/core/yaml_config.hpp"
 
 namespace terranav {
 
@@ -23,6 +24,26 @@ void ElevationMapperParams::validate(const std::string& source) const {
   TERRANAV_REQUIRE(std::isfinite(max_variance_m2) && max_variance_m2 > min_variance_m2, source,
                    "max_variance_m2", "must be finite and above min_variance_m2",
                    toText(max_variance_m2));
+}
+
+ElevationMapperParams loadElevationMapperParams(const std::string& path) {
+  const ConfigNode node = ConfigNode::loadFile(path);
+  node.allowOnly({"noise", "min_range_m", "max_range_m", "mahalanobis_threshold", "min_variance_m2",
+                  "max_variance_m2"});
+  ElevationMapperParams p;
+  if (node.has("noise")) {
+    const ConfigNode noise = node.child("noise");
+    noise.allowOnly({"sigma_min_m", "sigma_per_m2"});
+    noise.read("sigma_min_m", p.noise.sigma_min_m);
+    noise.read("sigma_per_m2", p.noise.sigma_per_m2);
+  }
+  node.read("min_range_m", p.min_range_m);
+  node.read("max_range_m", p.max_range_m);
+  node.read("mahalanobis_threshold", p.mahalanobis_threshold);
+  node.read("min_variance_m2", p.min_variance_m2);
+  node.read("max_variance_m2", p.max_variance_m2);
+  p.validate(path);
+  return p;
 }
 
 std::string IntegrationSummary::toString() const {

@@ -2,6 +2,8 @@
 // motion variance, and parameter checks.
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 
 #include <gtest/gtest.h>
@@ -135,6 +137,37 @@ TEST(ElevationMapper, RejectsImpossibleParametersNamingTheKey) {
   GridGeometry bad = geometry();
   bad.resolution = -1.0;
   EXPECT_THROW(ElevationMapper mapper(bad), InputError);
+}
+
+TEST(ElevationMapper, ReadsItsParametersFromYamlStrictly) {
+  const auto dir = std::filesystem::temp_directory_path() / "terranav_mapper_params_test";
+  std::filesystem::create_directories(dir);
+  const auto write = [&](const std::string& name, const std::string& text) {
+    const std::string path = (dir / name).string();
+    std::ofstream(path) << text;
+    return path;
+  };
+  const ElevationMapperParams p = loadElevationMapperParams(
+      write("good.yaml", "noise: {sigma_min_m: 0.004, sigma_per_m2: 0.0}\nmax_range_m: 8\n"));
+  EXPECT_DOUBLE_EQ(p.noise.sigma_min_m, 0.004);
+  EXPECT_DOUBLE_EQ(p.noise.sigma_per_m2, 0.0);
+  EXPECT_DOUBLE_EQ(p.max_range_m, 8.0);
+  EXPECT_DOUBLE_EQ(p.mahalanobis_threshold, ElevationMapperParams{}.mahalanobis_threshold);
+  const auto message = [&](const std::string& name, const std::string& text) {
+    try {
+      loadElevationMapperParams(write(name, text));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string unknown = message("unknown.yaml", "max_rnage_m: 8\n");
+  EXPECT_NE(unknown.find("unknown.yaml"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("max_rnage_m"), std::string::npos) << unknown;
+  const std::string bad = message("bad.yaml", "mahalanobis_threshold: -1\n");
+  EXPECT_NE(bad.find("bad.yaml"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("mahalanobis_threshold"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("-1"), std::string::npos) << bad;
 }
 
 }  // namespace

@@ -28,6 +28,10 @@ struct ElevationMapperParams {
   void validate(const std::string& source = "elevation mapper") const;
 };
 
+/// Reads a YAML file of ElevationMapperParams (keys = the field names, `noise` a map of
+/// sigma_min_m and sigma_per_m2); unknown keys and impossible values are errors naming the key.
+ElevationMapperParams loadElevationMapperParams(const std::string& path);
+
 /// What one integrate() call did with its points.
 struct IntegrationSummary {
   long points = 0;         ///< in the cloud
