@@ -1,0 +1,213 @@
+#include "terranav/sim/bullet_world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
+#include <btBulletDynamicsCommon.h>
+
+#include "terranav/core/error.hpp"
+
+namespace terranav {
+namespace {
+
+btVector3 toBt(const Eigen::Vector3d& v) {
+  return {btScalar(v.x()), btScalar(v.y()), btScalar(v.z())};
+}
+Eigen::Vector3d fromBt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+
+// Unit normal of the terrain at p from central differences of the bilinear height (+z where a
+// neighbour is unknown or off the map).
+Eigen::Vector3d terrainNormal(const ElevationMap& map, const Eigen::Vector2d& p) {
+  const double h = map.resolution();
+  const auto z = [&](double dx, double dy) { return map.heightAt(p + Eigen::Vector2d(dx, dy)); };
+  const auto xp = z(h, 0), xm = z(-h, 0), yp = z(0, h), ym = z(0, -h);
+  if (!(xp && xm && yp && ym)) return Eigen::Vector3d::UnitZ();
+  return Eigen::Vector3d(-(*xp - *xm) / (2 * h), -(*yp - *ym) / (2 * h), 1.0).normalized();
+}
+
+}  // namespace
+
+void BulletRobotParams::validate(const char* source) const {
+  const std::pair<const char*, double> positive[] = {{"chassis_mass_kg", chassis_mass_kg},
+                                                     {"wheel_mass_kg", wheel_mass_kg},
+                                                     {"wheel_radius_m", wheel_radius_m},
+                                                     {"wheel_width_m", wheel_width_m},
+                                                     {"max_wheel_torque_nm", max_wheel_torque_nm},
+                                                     {"friction", friction},
+                                                     {"time_step_s", time_step_s}};
+  for (const auto& [key, value] : positive)
+    TERRANAV_REQUIRE(std::isfinite(value) && value > 0.0, source, key, "must be positive",
+                     toText(value));
+  TERRANAV_REQUIRE(solver_iterations >= 1 && solver_iterations <= 10000, source,
+                   "solver_iterations", "must be between 1 and 10000", toText(solver_iterations));
+}
+
+struct BulletWorld::Impl {
+  // Declaration order is construction order; the world goes first on destruction (below).
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+
+  ElevationMap terrain;  // the map the heightfield was built from (normals for the tilt)
+  std::vector<float> heights;
+  std::unique_ptr<btHeightfieldTerrainShape> terrain_shape;
+  std::unique_ptr<btBoxShape> chassis_shape;
+  std::unique_ptr<btCylinderShape> wheel_shape;
+  std::vector<std::unique_ptr<btDefaultMotionState>> motion_states;
+  std::vector<std::unique_ptr<btRigidBody>> bodies;  // [0] terrain, [1] chassis, [2..5] wheels
+  std::vector<std::unique_ptr<btHingeConstraint>> hinges;  // FL, FR, RL, RR
+  BulletRobotParams params;
+  double track_width_m = 0.0;
+
+  btRigidBody* addBody(double mass, btCollisionShape* shape, const btTransform& pose) {
+    btVector3 inertia(0, 0, 0);
+    if (mass > 0) shape->calculateLocalInertia(btScalar(mass), inertia);
+    motion_states.push_back(std::make_unique<btDefaultMotionState>(pose));
+    btRigidBody::btRigidBodyConstructionInfo info(btScalar(mass), motion_states.back().get(), shape,
+                                                  inertia);
+    info.m_friction = btScalar(params.friction);
+    bodies.push_back(std::make_unique<btRigidBody>(info));
+    bodies.back()->setActivationState(DISABLE_DEACTIVATION);
+    world.addRigidBody(bodies.back().get());
+    return bodies.back().get();
+  }
+
+  ~Impl() {
+    for (auto& h : hinges) world.removeConstraint(h.get());
+    for (auto& b : bodies) world.removeRigidBody(b.get());
+  }
+};
+
+BulletWorld::BulletWorld(const ElevationMap& terrain, const RobotParams& robot, const Pose2& start,
+                         const BulletRobotParams& params)
+    : impl_(std::make_unique<Impl>()) {
+  params.validate();
+  robot.validate();
+  const auto range = terrain.heightRange();
+  TERRANAV_REQUIRE(range.has_value(), "bullet world", "terrain", "has no known cell", "");
+  const auto ground = terrain.cellHeightAt(start.position());
+  TERRANAV_REQUIRE(ground.has_value(), "bullet world", "start",
+                   "is off the map or on an unknown cell", toText(start.x) + "," + toText(start.y));
+  Impl& w = *impl_;
+  w.params = params;
+  w.track_width_m = robot.track_width_m;
+  w.terrain = terrain;
+  w.world.setGravity(btVector3(0, 0, btScalar(-9.81)));
+  w.world.getSolverInfo().m_numIterations = params.solver_iterations;
+
+  // Heightfield: one sample per cell centre, x fastest as in the map's layers. Bullet centres
+  // the shape on its bounding box, so the body sits at the middle of the samples' extent.
+  const GridGeometry& g = terrain.geometry();
+  const float lowest = range->first, highest = range->second;
+  w.heights.resize(static_cast<std::size_t>(g.cellCount()));
+  for (int iy = 0; iy < g.size_y; ++iy)
+    for (int ix = 0; ix < g.size_x; ++ix)
+      w.heights[static_cast<std::size_t>(iy) * g.size_x + ix] =
+          terrain.isKnown(ix, iy) ? terrain.at(ix, iy) : lowest;
+  w.terrain_shape = std::make_unique<btHeightfieldTerrainShape>(
+      g.size_x, g.size_y, w.heights.data(), btScalar(1), btScalar(lowest), btScalar(highest), 2,
+      PHY_FLOAT, false);
+  w.terrain_shape->setLocalScaling(btVector3(btScalar(g.resolution), btScalar(g.resolution), 1));
+  const Eigen::Vector3d centre(g.origin.x() + 0.5 * g.lengthX(), g.origin.y() + 0.5 * g.lengthY(),
+                               0.5 * (lowest + highest));
+  btTransform terrain_pose;
+  terrain_pose.setIdentity();
+  terrain_pose.setOrigin(toBt(centre));
+  w.addBody(0.0, w.terrain_shape.get(), terrain_pose);
+
+  // Chassis box with its underside clearance_m above the wheels' contact plane; wheels at the
+  // corners of the wheel_base x track_width rectangle, axles along the chassis' y axis.
+  const double r = params.wheel_radius_m;
+  const double chassis_z = robot.clearance_m + 0.5 * robot.height_m;  // above the ground
+  w.chassis_shape = std::make_unique<btBoxShape>(btVector3(btScalar(0.5 * robot.length_m),
+                                                           btScalar(0.5 * robot.width_m),
+                                                           btScalar(0.5 * robot.height_m)));
+  w.wheel_shape = std::make_unique<btCylinderShape>(
+      btVector3(btScalar(r), btScalar(0.5 * params.wheel_width_m), btScalar(r)));
+  // The robot starts on the terrain's tangent plane at the start, its heading kept.
+  const Eigen::Vector3d up = terrainNormal(terrain, start.position());
+  const Eigen::Vector3d heading(std::cos(start.yaw), std::sin(start.yaw), 0.0);
+  const Eigen::Vector3d forward = (heading - heading.dot(up) * up).normalized();
+  Eigen::Matrix3d axes;
+  axes << forward, up.cross(forward), up;
+  const double ground_z = terrain.heightAt(start.position()).value_or(*ground);
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.linear() = axes;
+  base.translation() = Eigen::Vector3d(start.x, start.y, ground_z) + 0.002 * up;
+  const auto btPose = [](const Eigen::Isometry3d& t) {
+    btTransform out;
+    out.setOrigin(toBt(t.translation()));
+    const Eigen::Quaterniond q(t.linear());
+    out.setRotation(
+        btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w())));
+    return out;
+  };
+  btRigidBody* chassis = w.addBody(params.chassis_mass_kg, w.chassis_shape.get(),
+                                   btPose(base * Eigen::Translation3d(0, 0, chassis_z)));
+  for (int k = 0; k < 4; ++k) {
+    const double x = (k < 2 ? 0.5 : -0.5) * robot.wheel_base_m;
+    const double y = (k % 2 == 0 ? 0.5 : -0.5) * robot.track_width_m;
+    btRigidBody* wheel = w.addBody(params.wheel_mass_kg, w.wheel_shape.get(),
+                                   btPose(base * Eigen::Translation3d(x, y, r)));
+    w.hinges.push_back(std::make_unique<btHingeConstraint>(
+        *chassis, *wheel, btVector3(btScalar(x), btScalar(y), btScalar(r - chassis_z)),
+        btVector3(0, 0, 0), btVector3(0, 1, 0), btVector3(0, 1, 0)));
+    w.world.addConstraint(w.hinges.back().get(), true);  // no collisions chassis - wheel
+  }
+}
+
+BulletWorld::~BulletWorld() = default;
+
+void BulletWorld::drive(const Twist& command, double duration_s) {
+  TERRANAV_REQUIRE(std::isfinite(command.v) && std::isfinite(command.w), "bullet world", "command",
+                   "must be finite", toText(command.v) + "," + toText(command.w));
+  TERRANAV_REQUIRE(std::isfinite(duration_s) && duration_s >= 0.0, "bullet world", "duration_s",
+                   "must be zero or positive", toText(duration_s));
+  Impl& w = *impl_;
+  const double dt = w.params.time_step_s;
+  const double half_track = 0.5 * w.track_width_m;
+  // Left wheels (y > 0) are on the inside of a counter-clockwise turn. The hinge motor turns
+  // the chassis relative to the wheel, so a wheel rolling forward (+y spin) is a negative target.
+  const double left = -(command.v - command.w * half_track) / w.params.wheel_radius_m;
+  const double right = -(command.v + command.w * half_track) / w.params.wheel_radius_m;
+  const btScalar impulse = btScalar(w.params.max_wheel_torque_nm * dt);
+  for (int k = 0; k < 4; ++k)
+    w.hinges[static_cast<std::size_t>(k)]->enableAngularMotor(
+        true, btScalar(k % 2 == 0 ? left : right), impulse);
+  const long steps = std::lround(duration_s / dt);
+  for (long i = 0; i < steps; ++i) {
+    w.world.stepSimulation(btScalar(dt), 0, btScalar(dt));
+    // Checked every step: a robot that rolls over keeps tumbling and may end upright.
+    if (tiltFromTerrainRad() > kTippedTiltRad) tipped_ = true;
+  }
+  time_s_ += static_cast<double>(steps) * dt;
+}
+
+Eigen::Isometry3d BulletWorld::chassisPose() const {
+  btTransform t;
+  impl_->bodies[1]->getMotionState()->getWorldTransform(t);
+  const btQuaternion q = t.getRotation();
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).toRotationMatrix();
+  out.translation() = fromBt(t.getOrigin());
+  return out;
+}
+
+Pose2 BulletWorld::planarPose() const {
+  const Eigen::Isometry3d t = chassisPose();
+  const Eigen::Vector3d forward = t.linear().col(0);
+  return {t.translation().x(), t.translation().y(), std::atan2(forward.y(), forward.x())};
+}
+
+double BulletWorld::tiltFromTerrainRad() const {
+  const Eigen::Isometry3d t = chassisPose();
+  const Eigen::Vector3d normal = terrainNormal(impl_->terrain, t.translation().head<2>());
+  const double c = std::clamp(t.linear().col(2).dot(normal), -1.0, 1.0);
+  return std::acos(c);
+}
+
+}  // namespace terranav

@@ -1,0 +1,68 @@
+#pragma once
+// Rigid-body simulation of the four-wheel differential-drive robot on a terrain, in Bullet: the
+// elevation map as a btHeightfieldTerrainShape, the chassis a box, the wheels cylinders on hinge
+// motors with a torque limit, a fixed step of 1/240 s and 50 solver iterations, a fresh world per
+// BulletWorld. It confirms the analytic tip-over margin (tip_over.hpp) and drives the robot with
+// the same (v, w) commands as the kinematic simulator. Bullet types stay in bullet_world.cpp.
+
+#include <cmath>
+#include <memory>
+
+#include <Eigen/Geometry>
+
+#include "terranav/core/pose.hpp"
+#include "terranav/robot/robot_params.hpp"
+#include "terranav/terrain/elevation_map.hpp"
+
+namespace terranav {
+
+/// What Bullet needs beyond RobotParams: masses, wheels, motors, friction.
+struct BulletRobotParams {
+  double chassis_mass_kg = 2.0;
+  double wheel_mass_kg = 0.1;
+  double wheel_radius_m = 0.04;
+  double wheel_width_m = 0.03;
+  double max_wheel_torque_nm = 0.5;  ///< per wheel motor
+  double friction = 2.0;             ///< wheels and terrain (Bullet multiplies the two)
+  double time_step_s = 1.0 / 240.0;
+  int solver_iterations = 50;
+
+  /// Throws InputError naming source and key for non-positive or non-finite values.
+  void validate(const char* source = "bullet robot") const;
+};
+
+class BulletWorld {
+ public:
+  /// Builds the world: the terrain (unknown cells at the lowest known height) and the robot,
+  /// standing at `start` with its wheels on the ground. Throws InputError for invalid
+  /// parameters, a map without known cells or a start off the map.
+  BulletWorld(const ElevationMap& terrain, const RobotParams& robot, const Pose2& start,
+              const BulletRobotParams& params = {});
+  ~BulletWorld();
+  BulletWorld(const BulletWorld&) = delete;
+  BulletWorld& operator=(const BulletWorld&) = delete;
+
+  /// Runs duration_s of simulated time (whole fixed steps) with the wheels driven at the
+  /// speeds of the body twist (v, w); v = w = 0 holds the wheels (brakes).
+  void drive(const Twist& command, double duration_s);
+
+  /// The chassis' pose (centre of its box) in the map frame.
+  Eigen::Isometry3d chassisPose() const;
+  /// Planar pose of the chassis: position and heading of its forward axis.
+  Pose2 planarPose() const;
+  /// Angle between the chassis' up axis and the terrain normal under it, rad.
+  double tiltFromTerrainRad() const;
+  /// True once the chassis' tilt from the terrain has exceeded 60 degrees at any step so far.
+  bool tippedOver() const { return tipped_; }
+  double time() const { return time_s_; }
+
+  static constexpr double kTippedTiltRad = 60.0 * M_PI / 180.0;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  double time_s_ = 0.0;
+  bool tipped_ = false;
+};
+
+}  // namespace terranav

@@ -1,0 +1,99 @@
+// Bullet world: outcomes, not exact poses. The robot rests on the heightfield where the map says
+// the ground is (Bullet centres a heightfield on its bounding box), drives forward and turns with
+// the kinematic commands, and tips over on a side slope beyond the analytic static margin but
+// not below it.
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "terranav/core/error.hpp"
+#include "terranav/robot/tip_over.hpp"
+#include "terranav/sim/bullet_world.hpp"
+
+namespace terranav {
+namespace {
+
+// 3 m x 3 m at 5 cm from (-1.5, -1.5); height = 0.2 + gx * x + gy * y.
+ElevationMap plane(double gx, double gy) {
+  GridGeometry g;
+  g.resolution = 0.05;
+  g.size_x = g.size_y = 60;
+  g.origin = Eigen::Vector2d(-1.5, -1.5);
+  ElevationMap map(g);
+  for (int iy = 0; iy < g.size_y; ++iy)
+    for (int ix = 0; ix < g.size_x; ++ix) {
+      const Eigen::Vector2d c = g.cellCenter({ix, iy});
+      map.at(ix, iy) = static_cast<float>(0.2 + gx * c.x() + gy * c.y());
+    }
+  return map;
+}
+
+TEST(BulletWorld, RestsOnTheGroundTheMapDescribes) {
+  const RobotParams robot;
+  BulletWorld world(plane(0.1, 0.0), robot, {0.5, 0.3, 0.0});
+  world.drive({0.0, 0.0}, 1.0);
+  const Eigen::Vector3d c = world.chassisPose().translation();
+  // Chassis centre: clearance plus half its height above the ground, along the normal.
+  const double expected =
+      0.2 + 0.1 * c.x() + (robot.clearance_m + 0.5 * robot.height_m) * std::cos(std::atan(0.1));
+  EXPECT_NEAR(c.z(), expected, 0.01);
+  EXPECT_NEAR(c.x(), 0.5, 0.02);  // the brakes hold it on the 6 degree slope
+  EXPECT_LT(world.tiltFromTerrainRad(), 0.05);
+  EXPECT_NEAR(world.time(), 1.0, 1e-9);
+}
+
+TEST(BulletWorld, DrivesForwardAndTurnsLikeTheCommands) {
+  const RobotParams robot;
+  BulletWorld straight(plane(0.0, 0.0), robot, {-1.0, 0.0, 0.0});
+  straight.drive({0.2, 0.0}, 3.0);
+  const Pose2 end = straight.planarPose();
+  EXPECT_NEAR(end.x, -1.0 + 0.6, 0.15);  // 0.2 m/s for 3 s, less the spin-up
+  EXPECT_NEAR(end.y, 0.0, 0.05);
+  EXPECT_NEAR(end.yaw, 0.0, 0.1);
+  EXPECT_FALSE(straight.tippedOver());
+
+  BulletWorld turning(plane(0.0, 0.0), robot, {0.0, 0.0, 0.0});
+  turning.drive({0.0, 1.0}, 1.0);
+  const Pose2 turned = turning.planarPose();
+  EXPECT_GT(turned.yaw, 0.3);  // counter-clockwise; four skidding wheels turn slower than 1 rad/s
+  EXPECT_LT(turned.yaw, 1.2);
+  EXPECT_NEAR(turned.x, 0.0, 0.05);
+}
+
+TEST(BulletWorld, TipsOverOnASideSlopeBeyondTheStaticMarginOnly) {
+  const RobotParams robot;
+  // Side slope (the plane rises along y, the robot faces +x): 5 degrees either side of the
+  // lateral edge's angle atan(track / 2h) = 59 degrees, where the analytic margin changes sign.
+  // (Measured: the Bullet robot, whose wheels put its centre of mass at 0.065 m rather than
+  // 0.06 m, stands at 55 degrees and tips at 57.)
+  const double lateral = std::atan(0.5 * robot.track_width_m / robot.com_height_m);
+  for (const double offset_deg : {-5.0, 5.0}) {
+    const double slope = lateral + offset_deg * M_PI / 180.0;
+    const double margin =
+        staticTipOver(robot, Eigen::Vector2d(0.0, std::tan(slope)), 0.0).margin_rad;
+    ASSERT_EQ(margin<0, offset_deg> 0);
+    BulletWorld world(plane(0.0, std::tan(slope)), robot, {0.0, 0.0, 0.0});
+    world.drive({0.0, 0.0}, 2.0);
+    EXPECT_EQ(world.tippedOver(), margin < 0)
+        << "slope " << slope * 180.0 / M_PI << " deg, static margin " << margin * 180.0 / M_PI
+        << " deg, tilt from the terrain " << world.tiltFromTerrainRad() * 180.0 / M_PI << " deg";
+  }
+}
+
+TEST(BulletWorld, RejectsBadInput) {
+  const RobotParams robot;
+  EXPECT_THROW(BulletWorld(plane(0, 0), robot, {9.0, 0.0, 0.0}), InputError);
+  BulletRobotParams p;
+  p.wheel_radius_m = 0.0;
+  EXPECT_THROW(BulletWorld(plane(0, 0), robot, {0.0, 0.0, 0.0}, p), InputError);
+  GridGeometry g;
+  g.resolution = 0.05;
+  g.size_x = g.size_y = 10;
+  EXPECT_THROW(BulletWorld(ElevationMap(g), robot, {0.2, 0.2, 0.0}), InputError);  // all unknown
+  BulletWorld world(plane(0, 0), robot, {0.0, 0.0, 0.0});
+  EXPECT_THROW(world.drive({std::nan(""), 0.0}, 1.0), InputError);
+}
+
+}  // namespace
+}  // namespace terranav
