@@ -128,6 +128,10 @@ BulletWorld::BulletWorld(const ElevationMap& terrain, const RobotParams& robot, 
                                                            btScalar(0.5 * robot.height_m)));
   w.wheel_shape = std::make_unique<btCylinderShape>(
       btVector3(btScalar(r), btScalar(0.5 * params.wheel_width_m), btScalar(r)));
+  // Bullet's default collision margin (4 cm) would round the 4 cm wheels into balls and move
+  // their contacts; a few millimetres keep the contact geometry of the real parts.
+  w.chassis_shape->setMargin(btScalar(0.002));
+  w.wheel_shape->setMargin(btScalar(0.002));
   // The robot starts on the terrain's tangent plane at the start, its heading kept.
   const Eigen::Vector3d up = terrainNormal(terrain, start.position());
   const Eigen::Vector3d heading(std::cos(start.yaw), std::sin(start.yaw), 0.0);
