@@ -15,10 +15,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include "benchmark_main.hpp"
+
 #include "benchmark_maps.hpp"
 
 #include "terranav/core/random.hpp"
-#include "terranav/core/run_info.hpp"
 #include "terranav/planners/global/grid_planner.hpp"
 #include "terranav/planners/global/terrain_planning.hpp"
 #include "terranav/terrain/map_io.hpp"
@@ -187,12 +188,5 @@ void registerAll() {
 }  // namespace terranav
 
 int main(int argc, char** argv) {
-  std::printf("%s", terranav::collectRunInfo(argc, argv, TERRANAV_SOURCE_DIR, TERRANAV_BUILD_FLAGS)
-                        .markdown()
-                        .c_str());
-  benchmark::Initialize(&argc, argv);
-  terranav::registerAll();
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return terranav::benchmarkMain(argc, argv, {terranav::registerAll, nullptr, {}});
 }

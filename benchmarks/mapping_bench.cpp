@@ -6,10 +6,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include "benchmark_main.hpp"
+
 #include "benchmark_maps.hpp"
 
 #include "terranav/core/random.hpp"
-#include "terranav/core/run_info.hpp"
 #include "terranav/mapping/depth_camera.hpp"
 #include "terranav/mapping/elevation_mapper.hpp"
 
@@ -72,13 +73,4 @@ BENCHMARK(BM_IntegrateScan)->Unit(benchmark::kMillisecond);
 }  // namespace
 }  // namespace terranav
 
-int main(int argc, char** argv) {
-  std::printf("%s", terranav::collectRunInfo(argc, argv, TERRANAV_SOURCE_DIR, TERRANAV_BUILD_FLAGS)
-                        .markdown()
-                        .c_str());
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+int main(int argc, char** argv) { return terranav::benchmarkMain(argc, argv); }

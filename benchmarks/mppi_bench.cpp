@@ -12,7 +12,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "terranav/core/run_info.hpp"
+#include "benchmark_main.hpp"
+
 #include "terranav/costs/terrain_cost_model.hpp"
 #include "terranav/costs/trajectory_cost.hpp"
 #include "terranav/planners/local/mppi.hpp"
@@ -144,16 +145,8 @@ class CapturingReporter : public benchmark::ConsoleReporter {
   std::map<std::string, double> times_us, sample_steps;
 };
 
-}  // namespace
-}  // namespace terranav
-
-int main(int argc, char** argv) {
-  std::printf("%s", terranav::collectRunInfo(argc, argv, TERRANAV_SOURCE_DIR, TERRANAV_BUILD_FLAGS)
-                        .markdown()
-                        .c_str());
-  benchmark::Initialize(&argc, argv);
-  terranav::CapturingReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
+// Figures derived from the captured times: per sample-step costs and the ratios.
+void printRatios(const CapturingReporter& reporter) {
   const auto& t = reporter.times_us;
   const auto nsPerSampleStep = [&](const std::string& name) {
     return t.at(name) * 1e3 / reporter.sample_steps.at(name);
@@ -179,5 +172,13 @@ int main(int argc, char** argv) {
   if (have("BM_ControlStepAuthorsSR"))
     std::printf("control step at the authors' size (SR): %.3f ms (target <= 1 ms)\n",
                 t.at("BM_ControlStepAuthorsSR") / 1e3);
-  return 0;
+}
+
+}  // namespace
+}  // namespace terranav
+
+int main(int argc, char** argv) {
+  terranav::CapturingReporter reporter;
+  return terranav::benchmarkMain(argc, argv,
+                                 {{}, &reporter, [&] { terranav::printRatios(reporter); }});
 }

@@ -7,10 +7,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include "benchmark_main.hpp"
+
 #include "benchmark_maps.hpp"
 
 #include "terranav/core/random.hpp"
-#include "terranav/core/run_info.hpp"
 #include "terranav/robot/tip_over.hpp"
 #include "terranav/sim/bullet_world.hpp"
 
@@ -96,13 +97,5 @@ void printTipOverTable() {
 }  // namespace terranav
 
 int main(int argc, char** argv) {
-  std::printf("%s", terranav::collectRunInfo(argc, argv, TERRANAV_SOURCE_DIR, TERRANAV_BUILD_FLAGS)
-                        .markdown()
-                        .c_str());
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  terranav::printTipOverTable();
-  return 0;
+  return terranav::benchmarkMain(argc, argv, {{}, nullptr, terranav::printTipOverTable});
 }

@@ -11,10 +11,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include "benchmark_main.hpp"
+
 #include "benchmark_maps.hpp"
 
 #include "terranav/core/random.hpp"
-#include "terranav/core/run_info.hpp"
 #include "terranav/terrain/terrain_analysis.hpp"
 
 namespace terranav {
@@ -193,14 +194,7 @@ void printSpeedRatio() {
 }  // namespace terranav
 
 int main(int argc, char** argv) {
-  std::printf("%s", terranav::collectRunInfo(argc, argv, TERRANAV_SOURCE_DIR, TERRANAV_BUILD_FLAGS)
-                        .markdown()
-                        .c_str());
-  std::printf("(all kernels single-threaded)\n");
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  terranav::printSpeedRatio();
-  return 0;
+  return terranav::benchmarkMain(
+      argc, argv,
+      {[] { std::printf("(all kernels single-threaded)\n"); }, nullptr, terranav::printSpeedRatio});
 }
