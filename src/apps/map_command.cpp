@@ -251,6 +251,9 @@ void addMapCommand(CLI::App& app) {
   cmd->add_option("--png", o->png, "Render the fused map into this PNG");
   cmd->add_option("--summary", o->summary, "Write a Markdown summary with provenance");
   cmd->add_option(
+      "--mapper-params", o->mapper_params,
+      "YAML file of mapper parameters (noise, ranges, thresholds; src/mapping/README.md)");
+  cmd->add_option(
       "--save-clouds", o->clouds_dir,
       "Write each scan that saw something as DIR/scan_NNN.pcd (for terranav fuse); DIR must exist");
   cmd->callback([o] { runMap(*o); });

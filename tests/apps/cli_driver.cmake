@@ -465,6 +465,13 @@ elseif(CASE STREQUAL "map")
   expect_one_error_line("--camera-pitch" "2")
   run(2 map tasks.yaml --task 99)
   expect_one_error_line("tasks.yaml" "--task" "99")
+  file(WRITE "${WORK_DIR}/mapper.yaml" "max_range_m: 2.0\n")
+  run(0 map tasks.yaml --scans 2 --mapper-params mapper.yaml --summary ranged.md)
+  file(READ "${WORK_DIR}/ranged.md" ranged)
+  expect_contains("${ranged}" "ranged.md" "--mapper-params mapper.yaml")
+  file(WRITE "${WORK_DIR}/typo.yaml" "max_rnage_m: 2.0\n")
+  run(2 map tasks.yaml --mapper-params typo.yaml)
+  expect_one_error_line("typo.yaml" "max_rnage_m")
 
 elseif(CASE STREQUAL "fuse")
   # Scans saved by map, fused again from their files; then a hand-written .xyz and bad input.
