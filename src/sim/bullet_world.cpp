@@ -45,7 +45,8 @@ void BulletRobotParams::validate(const char* source) const {
 }
 
 struct BulletWorld::Impl {
-  // Declaration order is construction order; the world goes first on destruction (below).
+  // Members are destroyed in reverse order, so the world outlives the bodies, shapes and
+  // constraints declared after it; ~Impl takes them out of the world first.
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
