@@ -24,6 +24,26 @@ TEST(CliCommonTest, OneLineJoinsLinesAndDropsTrailingNewlines) {
   EXPECT_EQ(oneLine("x\n\n\ny"), "x; y");
 }
 
+TEST(CliCommonTest, ParsePoseReadsTwoOrThreeNumbersAndNamesTheOption) {
+  bool yaw_given = true;
+  const Pose2 p = parsePose("1.5,-2", "plan", "--start", yaw_given);
+  EXPECT_DOUBLE_EQ(p.x, 1.5);
+  EXPECT_DOUBLE_EQ(p.y, -2.0);
+  EXPECT_FALSE(yaw_given);
+  EXPECT_DOUBLE_EQ(parsePose("0,0,0.5", "map", "--goal", yaw_given).yaw, 0.5);
+  EXPECT_TRUE(yaw_given);
+  for (const char* bad : {"1", "1,2,3,4", "1,x", "", "nan,1"}) {
+    try {
+      parsePose(bad, "map", "--goal", yaw_given);
+      ADD_FAILURE() << "no error for '" << bad << "'";
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("map"), std::string::npos) << m;
+      EXPECT_NE(m.find("--goal"), std::string::npos) << m;
+    }
+  }
+}
+
 TEST(CliCommonTest, RunAppMapsOutcomesToExitCodes) {
   CLI::App app{"test", "terranav"};
   app.require_subcommand(1);
