@@ -18,6 +18,13 @@ struct BenchmarkMainHooks {
   std::function<void()> after;                       ///< derived figures, once all have run
 };
 
+/// Counter of seconds per item when every iteration handles `items_per_iteration` items
+/// (Google Benchmark prints it with a unit, e.g. 4.5ms).
+inline benchmark::Counter secondsPerItem(double items_per_iteration) {
+  return benchmark::Counter(items_per_iteration, benchmark::Counter::kIsIterationInvariantRate |
+                                                     benchmark::Counter::kInvert);
+}
+
 inline int benchmarkMain(int argc, char** argv, const BenchmarkMainHooks& hooks = {}) {
   std::printf(
       "%s",

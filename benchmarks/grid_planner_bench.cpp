@@ -107,12 +107,17 @@ Workload* workload(const std::string& name) {
   return raw;
 }
 
-void runPlanner(benchmark::State& state, const std::string& map, GridAlgorithm algorithm) {
+// The map's workload, or nullptr after marking the benchmark skipped.
+Workload* workloadOrSkip(benchmark::State& state, const std::string& map) {
   Workload* w = workload(map);
-  if (!w || w->queries.empty()) {
-    state.SkipWithError("map or valid queries not available (set TERRANAV_AUTHORS_DATA)");
-    return;
-  }
+  if (w && !w->queries.empty()) return w;
+  state.SkipWithError("map or valid queries not available (set TERRANAV_AUTHORS_DATA)");
+  return nullptr;
+}
+
+void runPlanner(benchmark::State& state, const std::string& map, GridAlgorithm algorithm) {
+  Workload* w = workloadOrSkip(state, map);
+  if (!w) return;
   // One iteration plans every query once, so the counters are exact means over the queries.
   GridPlanner planner(w->grid);
   long solved = 0, runs = 0;
@@ -134,9 +139,7 @@ void runPlanner(benchmark::State& state, const std::string& map, GridAlgorithm a
   }
   const double queries = static_cast<double>(w->queries.size());
   state.counters["queries"] = queries;
-  // Queries per second, inverted: seconds per query (printed with a unit, e.g. 4.5ms).
-  state.counters["s_per_query"] = benchmark::Counter(
-      queries, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["s_per_query"] = secondsPerItem(queries);
   state.counters["solved_pct"] = 100.0 * solved / std::max(1L, runs);
   state.counters["mean_length_m"] = length / std::max(1L, solved);
   state.counters["mean_cost"] = cost / std::max(1L, solved);
@@ -146,20 +149,15 @@ void runPlanner(benchmark::State& state, const std::string& map, GridAlgorithm a
 // What `terranav plan` and `terranav bench ompl` see: each query on a planner made for it (its
 // scratch memory not yet allocated), construction included.
 void runFirstQuery(benchmark::State& state, const std::string& map, GridAlgorithm algorithm) {
-  Workload* w = workload(map);
-  if (!w || w->queries.empty()) {
-    state.SkipWithError("map or valid queries not available (set TERRANAV_AUTHORS_DATA)");
-    return;
-  }
+  Workload* w = workloadOrSkip(state, map);
+  if (!w) return;
   for (auto _ : state) {
     for (const auto& [s, g] : w->queries) {
       GridPlanner planner(w->grid);
       benchmark::DoNotOptimize(planner.plan(algorithm, s, g).cost);
     }
   }
-  state.counters["s_per_query"] = benchmark::Counter(
-      static_cast<double>(w->queries.size()),
-      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["s_per_query"] = secondsPerItem(static_cast<double>(w->queries.size()));
 }
 
 void registerAll() {

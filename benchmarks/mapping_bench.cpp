@@ -27,10 +27,7 @@ const ElevationMap& truth() {
 
 // The camera 0.5 m above the middle of the map, looking along +x, pitched 0.45 rad down.
 Eigen::Isometry3d cameraPose() {
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translation() = Eigen::Vector3d(3.0, 5.0, *truth().heightAt({3.0, 5.0}) + 0.5);
-  pose.linear() = Eigen::AngleAxisd(0.45, Eigen::Vector3d::UnitY()).toRotationMatrix();
-  return pose;
+  return DepthCamera::mountedPose({3.0, 5.0, *truth().heightAt({3.0, 5.0}) + 0.5}, 0.0, 0.45);
 }
 
 void BM_CaptureScan(benchmark::State& state) {
@@ -46,9 +43,8 @@ void BM_CaptureScan(benchmark::State& state) {
     benchmark::DoNotOptimize(cloud.points.data());
   }
   state.counters["points"] = static_cast<double>(points);
-  state.counters["s_per_ray"] = benchmark::Counter(
-      static_cast<double>(params.width_px) * params.height_px,
-      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["s_per_ray"] =
+      secondsPerItem(static_cast<double>(params.width_px) * params.height_px);
 }
 BENCHMARK(BM_CaptureScan)->Arg(80)->Arg(320)->Unit(benchmark::kMillisecond);
 
@@ -64,9 +60,7 @@ void BM_IntegrateScan(benchmark::State& state) {
     benchmark::DoNotOptimize(s.fused);
   }
   state.counters["points"] = static_cast<double>(cloud.size());
-  state.counters["s_per_point"] = benchmark::Counter(
-      static_cast<double>(cloud.size()),
-      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["s_per_point"] = secondsPerItem(static_cast<double>(cloud.size()));
 }
 BENCHMARK(BM_IntegrateScan)->Unit(benchmark::kMillisecond);
 

@@ -42,9 +42,7 @@ void BM_AnalyzeTerrain(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   state.counters["cells"] = static_cast<double>(map.geometry().cellCount());
-  state.counters["ns_per_cell"] = benchmark::Counter(
-      static_cast<double>(map.geometry().cellCount()),
-      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_cell"] = secondsPerItem(static_cast<double>(map.geometry().cellCount()));
 }
 BENCHMARK(BM_AnalyzeTerrain)->Arg(200)->Arg(1024)->Unit(benchmark::kMillisecond);
 

@@ -52,13 +52,9 @@ Percentiles percentiles(const Eigen::MatrixXf& layer) {
   p.count = static_cast<long>(v.size());
   if (v.empty()) return p;
   std::sort(v.begin(), v.end());
-  auto rank = [&](double q) {
-    const auto k = static_cast<std::size_t>(std::ceil(q * v.size()));
-    return static_cast<double>(v[std::clamp<std::size_t>(k, 1, v.size()) - 1]);
-  };
-  p.p50 = rank(0.50);
-  p.p90 = rank(0.90);
-  p.p99 = rank(0.99);
+  p.p50 = nearestRank(v, 0.50);
+  p.p90 = nearestRank(v, 0.90);
+  p.p99 = nearestRank(v, 0.99);
   p.max = v.back();
   return p;
 }

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <iomanip>
@@ -43,21 +44,39 @@ Scenario loadInput(const std::string& path, const std::string& authors_data_dir,
   return loadMapOrScenario(path, context);
 }
 
-Pose2 parsePose(const std::string& text, const std::string& command, const char* option,
-                bool& yaw_given) {
+std::vector<double> parseNumberList(const std::string& text, const std::string& command,
+                                    const char* option, std::initializer_list<std::size_t> counts,
+                                    const std::string& expected) {
   std::vector<double> v;
   std::stringstream ss(text);
   std::string item;
   while (std::getline(ss, item, ',')) {
     double d = 0.0;
-    TERRANAV_REQUIRE(io::parseNumber(item, d), command, option,
-                     "expected x,y or x,y,yaw (numbers in metres and radians)", text);
+    TERRANAV_REQUIRE(io::parseNumber(item, d), command, option, expected, text);
     v.push_back(d);
   }
-  TERRANAV_REQUIRE(v.size() == 2 || v.size() == 3, command, option,
-                   "expected x,y or x,y,yaw (numbers in metres and radians)", text);
+  TERRANAV_REQUIRE(std::find(counts.begin(), counts.end(), v.size()) != counts.end(), command,
+                   option, expected, text);
+  return v;
+}
+
+Pose2 parsePose(const std::string& text, const std::string& command, const char* option,
+                bool& yaw_given) {
+  const std::vector<double> v = parseNumberList(
+      text, command, option, {2, 3}, "expected x,y or x,y,yaw (numbers in metres and radians)");
   yaw_given = v.size() == 3;
   return {v[0], v[1], yaw_given ? v[2] : 0.0};
+}
+
+const NavTask& findTask(const Scenario& scenario, const std::string& input, int task_id) {
+  for (const NavTask& t : scenario.tasks)
+    if (t.id == task_id) return t;
+  throwInputError(input, "--task",
+                  scenario.tasks.empty()
+                      ? std::string("the input has no tasks")
+                      : "no task with this id (ids " + toText(scenario.tasks.front().id) + " .. " +
+                            toText(scenario.tasks.back().id) + ")",
+                  toText(task_id));
 }
 
 std::string sourceDirDefault() {

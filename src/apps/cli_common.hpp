@@ -3,8 +3,11 @@
 // (one line "terranav: <message>" on stderr, exit code 2 for bad input, 1 for a component that
 // failed at run time) and progress printing.
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <functional>
+#include <initializer_list>
 #include <iosfwd>
 #include <stdexcept>
 #include <string>
@@ -38,9 +41,26 @@ CLI::Option* addAuthorsDataOption(CLI::App& command, std::string& dir);
 Scenario loadInput(const std::string& path, const std::string& authors_data_dir,
                    const std::string& option = "MAP_OR_SCENARIO");
 
+/// Parses comma-separated numbers ("1,2.5,-3"); InputError (naming command, option, text and
+/// `expected`) unless every item is a number and their count is one of `counts`.
+std::vector<double> parseNumberList(const std::string& text, const std::string& command,
+                                    const char* option, std::initializer_list<std::size_t> counts,
+                                    const std::string& expected);
+
 /// Parses "x,y" or "x,y,yaw" (metres, radians); InputError names the command, option and text.
 Pose2 parsePose(const std::string& text, const std::string& command, const char* option,
                 bool& yaw_given);
+
+/// The scenario's task with this id; InputError naming the input and --task otherwise.
+const NavTask& findTask(const Scenario& scenario, const std::string& input, int task_id);
+
+/// Value at quantile q (0..1] of ascending `sorted` values by the nearest-rank rule; `sorted`
+/// must not be empty.
+template <typename T>
+double nearestRank(const std::vector<T>& sorted, double q) {
+  const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(sorted.size())));
+  return static_cast<double>(sorted[std::clamp<std::size_t>(k, 1, sorted.size()) - 1]);
+}
 
 /// Repository root for scenarios/ and for the git revision of results: $TERRANAV_SOURCE_DIR,
 /// else the working directory.

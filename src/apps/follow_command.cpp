@@ -47,15 +47,7 @@ std::string resolvePreset(const FollowCommandOptions& o, const Scenario& scenari
 
 void runFollow(const FollowCommandOptions& o) {
   const Scenario scenario = loadInput(o.input, o.authors_data);
-  const NavTask* task = nullptr;
-  for (const NavTask& t : scenario.tasks)
-    if (t.id == o.task_id) task = &t;
-  TERRANAV_REQUIRE(task != nullptr, o.input, "--task",
-                   scenario.tasks.empty()
-                       ? std::string("the input has no tasks")
-                       : "no task with this id (ids " + toText(scenario.tasks.front().id) + " .. " +
-                             toText(scenario.tasks.back().id) + ")",
-                   toText(o.task_id));
+  const NavTask* task = &findTask(scenario, o.input, o.task_id);
   const ControllerPreset preset = loadControllerPreset(resolvePreset(o, scenario));
   const TerrainLayers layers = analyzeTerrain(scenario.map, preset.terrain);
   const TerrainLayers safety_layers = analyzeTerrain(scenario.map, {});

@@ -1,7 +1,6 @@
 // terranav fuse: builds an elevation map from point cloud files (.xyz or ASCII .pcd, map frame)
 // with ElevationMapper, over the clouds' bounding box at the given resolution.
 
-#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -13,7 +12,6 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "terranav/core/error.hpp"
-#include "terranav/core/text_io.hpp"
 #include "terranav/mapping/elevation_mapper.hpp"
 #include "terranav/mapping/point_cloud_io.hpp"
 #include "terranav/terrain/map_io.hpp"
@@ -68,16 +66,8 @@ void runFuse(const FuseCommandOptions& o) {
                    toText(o.max_points));
   std::optional<Eigen::Vector3d> sensor;
   if (!o.sensor.empty()) {
-    std::vector<double> v;
-    std::string text = o.sensor;
-    std::replace(text.begin(), text.end(), ',', ' ');
-    for (const std::string_view t : io::splitWhitespace(text)) {
-      double d = 0.0;
-      TERRANAV_REQUIRE(io::parseNumber(t, d), "fuse", "--sensor", "expected x,y,z in metres",
-                       o.sensor);
-      v.push_back(d);
-    }
-    TERRANAV_REQUIRE(v.size() == 3, "fuse", "--sensor", "expected x,y,z in metres", o.sensor);
+    const std::vector<double> v =
+        parseNumberList(o.sensor, "fuse", "--sensor", {3}, "expected x,y,z in metres");
     sensor = Eigen::Vector3d(v[0], v[1], v[2]);
   }
   std::vector<PointCloud> clouds;

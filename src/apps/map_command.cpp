@@ -43,7 +43,6 @@ struct MapCommandOptions {
 
 // How well the fused map matches the ground truth over the cells both know.
 struct MapError {
-  long compared = 0;
   double rms_m = std::nan("");
   double median_m = std::nan("");
   double p95_m = std::nan("");
@@ -63,13 +62,12 @@ MapError compare(const ElevationMap& fused, const ElevationMap& truth) {
       sum_sigma += std::sqrt(static_cast<double>(fused.variance()(ix, iy)));
     }
   MapError m;
-  m.compared = static_cast<long>(errors.size());
   if (errors.empty()) return m;
   std::sort(errors.begin(), errors.end());
   const double n = static_cast<double>(errors.size());
   m.rms_m = std::sqrt(sum2 / n);
-  m.median_m = errors[static_cast<std::size_t>(std::ceil(0.5 * n)) - 1];
-  m.p95_m = errors[static_cast<std::size_t>(std::ceil(0.95 * n)) - 1];
+  m.median_m = nearestRank(errors, 0.5);
+  m.p95_m = nearestRank(errors, 0.95);
   m.max_m = errors.back();
   m.mean_sigma_m = sum_sigma / n;
   return m;
@@ -107,17 +105,11 @@ void runMap(const MapCommandOptions& o) {
   } else {
     TERRANAV_REQUIRE(!scenario.tasks.empty(), o.input, "--task",
                      "the input has no tasks; give --start and --goal", "");
-    const NavTask* task = &scenario.tasks.front();
-    if (o.task_id >= 0) {
-      task = nullptr;
-      for (const NavTask& t : scenario.tasks)
-        if (t.id == o.task_id) task = &t;
-      TERRANAV_REQUIRE(task != nullptr, o.input, "--task", "no task with this id",
-                       toText(o.task_id));
-    }
-    start = task->start;
-    goal = task->goal;
-    task_id = task->id;
+    const NavTask& task =
+        o.task_id >= 0 ? findTask(scenario, o.input, o.task_id) : scenario.tasks.front();
+    start = task.start;
+    goal = task.goal;
+    task_id = task.id;
   }
   const Eigen::Vector2d a = start.position(), b = goal.position();
   for (const auto& [name, p] : {std::pair{"--start", a}, std::pair{"--goal", b}})
@@ -140,11 +132,8 @@ void runMap(const MapCommandOptions& o) {
     TERRANAV_REQUIRE(ground.has_value(), o.input, "scan pose",
                      "the line from start to goal crosses unknown cells",
                      toText(xy.x()) + "," + toText(xy.y()));
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    pose.translation() = Eigen::Vector3d(xy.x(), xy.y(), *ground + o.camera_height_m);
-    pose.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-                     Eigen::AngleAxisd(o.camera_pitch_rad, Eigen::Vector3d::UnitY()))
-                        .toRotationMatrix();
+    const Eigen::Isometry3d pose = DepthCamera::mountedPose(
+        {xy.x(), xy.y(), *ground + o.camera_height_m}, yaw, o.camera_pitch_rad);
     if (k > 0) mapper.addMotionVariance(o.motion_sigma_m * o.motion_sigma_m);
     const PointCloud cloud = camera.capture(truth, pose, rng);
     if (!o.clouds_dir.empty() && cloud.size() > 0) {  // an empty cloud file is bad input

@@ -110,12 +110,9 @@ void runPlan(const PlanCommandOptions& o) {
   if (o.task_id >= 0) {
     TERRANAV_REQUIRE(o.start.empty() && o.goal.empty(), "plan", "--task",
                      "give either --task or --start/--goal", toText(o.task_id));
-    const NavTask* task = nullptr;
-    for (const NavTask& t : scenario.tasks)
-      if (t.id == o.task_id) task = &t;
-    TERRANAV_REQUIRE(task != nullptr, o.input, "--task", "no task with this id", toText(o.task_id));
-    request.start = task->start;
-    request.goal = task->goal;
+    const NavTask& task = findTask(scenario, o.input, o.task_id);
+    request.start = task.start;
+    request.goal = task.goal;
     request.start_yaw_given = request.goal_yaw_given = false;
   } else {
     TERRANAV_REQUIRE(!o.start.empty() && !o.goal.empty(), "plan", "--start/--goal",

@@ -25,6 +25,17 @@ void DepthCameraParams::validate(const char* source) const {
   noise.validate(source);
 }
 
+Eigen::Isometry3d DepthCamera::mountedPose(const Eigen::Vector3d& position, double yaw_rad,
+                                           double pitch_down_rad) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = position;
+  // A positive rotation about the camera's y axis (left) turns its x axis down.
+  pose.linear() = (Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()) *
+                   Eigen::AngleAxisd(pitch_down_rad, Eigen::Vector3d::UnitY()))
+                      .toRotationMatrix();
+  return pose;
+}
+
 DepthCamera::DepthCamera(DepthCameraParams params) : params_(params) { params_.validate(); }
 
 PointCloud DepthCamera::capture(const ElevationMap& truth, const Eigen::Isometry3d& camera_in_map,

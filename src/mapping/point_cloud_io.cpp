@@ -14,15 +14,6 @@
 namespace terranav {
 namespace {
 
-std::string extensionOf(const std::string& path) {
-  const auto dot = path.find_last_of('.');
-  if (dot == std::string::npos || path.find('/', dot) != std::string::npos) return "";
-  std::string ext = path.substr(dot);
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
 std::string lineKey(long line) { return "line " + std::to_string(line); }
 
 // Appends one point, enforcing the size limit.
@@ -143,10 +134,12 @@ PointCloud loadPcd(std::istream& in, const std::string& path, long max_points) {
 
 }  // namespace
 
-bool pointCloudFormatHasOrigin(const std::string& path) { return extensionOf(path) == ".pcd"; }
+bool pointCloudFormatHasOrigin(const std::string& path) {
+  return io::fileExtension(path) == ".pcd";
+}
 
 PointCloud loadPointCloud(const std::string& path, long max_points) {
-  const std::string ext = extensionOf(path);
+  const std::string ext = io::fileExtension(path);
   TERRANAV_REQUIRE(ext == ".xyz" || ext == ".pcd", path, "extension",
                    "point clouds are read from .xyz or ASCII .pcd files", ext);
   TERRANAV_REQUIRE(max_points > 0, path, "max_points", "must be positive", toText(max_points));
@@ -156,7 +149,7 @@ PointCloud loadPointCloud(const std::string& path, long max_points) {
 }
 
 void savePointCloud(const PointCloud& cloud, const std::string& path) {
-  const std::string ext = extensionOf(path);
+  const std::string ext = io::fileExtension(path);
   TERRANAV_REQUIRE(ext == ".xyz" || ext == ".pcd", path, "extension",
                    "point clouds are written as .xyz or ASCII .pcd files", ext);
   std::ostringstream out;

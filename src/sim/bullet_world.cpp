@@ -17,6 +17,21 @@ btVector3 toBt(const Eigen::Vector3d& v) {
 }
 Eigen::Vector3d fromBt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 
+btTransform toBt(const Eigen::Isometry3d& t) {
+  const Eigen::Quaterniond q(t.linear());
+  return btTransform(
+      btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w())),
+      toBt(t.translation()));
+}
+
+Eigen::Isometry3d fromBt(const btTransform& t) {
+  const btQuaternion q = t.getRotation();
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).toRotationMatrix();
+  out.translation() = fromBt(t.getOrigin());
+  return out;
+}
+
 // Unit normal of the terrain at p from central differences of the bilinear height (+z where a
 // neighbour is unknown or off the map).
 Eigen::Vector3d terrainNormal(const ElevationMap& map, const Eigen::Vector2d& p) {
@@ -53,8 +68,7 @@ struct BulletWorld::Impl {
   btSequentialImpulseConstraintSolver solver;
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
 
-  ElevationMap terrain;  // the map the heightfield was built from (normals for the tilt)
-  std::vector<float> heights;
+  ElevationMap terrain;  // the heightfield's samples (unknown cells filled), also for the tilt
   std::unique_ptr<btHeightfieldTerrainShape> terrain_shape;
   std::unique_ptr<btBoxShape> chassis_shape;
   std::unique_ptr<btCylinderShape> wheel_shape;
@@ -97,28 +111,23 @@ BulletWorld::BulletWorld(const ElevationMap& terrain, const RobotParams& robot, 
   w.params = params;
   w.track_width_m = robot.track_width_m;
   w.terrain = terrain;
+  const float lowest = range->first, highest = range->second;
+  Eigen::MatrixXf& heights = w.terrain.elevation();
+  heights = heights.unaryExpr([lowest](float h) { return std::isnan(h) ? lowest : h; });
   w.world.setGravity(btVector3(0, 0, btScalar(-9.81)));
   w.world.getSolverInfo().m_numIterations = params.solver_iterations;
 
-  // Heightfield: one sample per cell centre, x fastest as in the map's layers. Bullet centres
-  // the shape on its bounding box, so the body sits at the middle of the samples' extent.
+  // Heightfield: one sample per cell centre, read in place from the layer (x fastest, as Bullet
+  // expects). Bullet centres the shape on its bounding box, so the body sits at the middle of
+  // the samples' extent.
   const GridGeometry& g = terrain.geometry();
-  const float lowest = range->first, highest = range->second;
-  w.heights.resize(static_cast<std::size_t>(g.cellCount()));
-  for (int iy = 0; iy < g.size_y; ++iy)
-    for (int ix = 0; ix < g.size_x; ++ix)
-      w.heights[static_cast<std::size_t>(iy) * g.size_x + ix] =
-          terrain.isKnown(ix, iy) ? terrain.at(ix, iy) : lowest;
   w.terrain_shape = std::make_unique<btHeightfieldTerrainShape>(
-      g.size_x, g.size_y, w.heights.data(), btScalar(1), btScalar(lowest), btScalar(highest), 2,
+      g.size_x, g.size_y, heights.data(), btScalar(1), btScalar(lowest), btScalar(highest), 2,
       PHY_FLOAT, false);
   w.terrain_shape->setLocalScaling(btVector3(btScalar(g.resolution), btScalar(g.resolution), 1));
   const Eigen::Vector3d centre(g.origin.x() + 0.5 * g.lengthX(), g.origin.y() + 0.5 * g.lengthY(),
                                0.5 * (lowest + highest));
-  btTransform terrain_pose;
-  terrain_pose.setIdentity();
-  terrain_pose.setOrigin(toBt(centre));
-  w.addBody(0.0, w.terrain_shape.get(), terrain_pose);
+  w.addBody(0.0, w.terrain_shape.get(), toBt(Eigen::Isometry3d(Eigen::Translation3d(centre))));
 
   // Chassis box with its underside clearance_m above the wheels' contact plane; wheels at the
   // corners of the wheel_base x track_width rectangle, axles along the chassis' y axis.
@@ -143,21 +152,13 @@ BulletWorld::BulletWorld(const ElevationMap& terrain, const RobotParams& robot, 
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   base.linear() = axes;
   base.translation() = Eigen::Vector3d(start.x, start.y, ground_z) + 0.002 * up;
-  const auto btPose = [](const Eigen::Isometry3d& t) {
-    btTransform out;
-    out.setOrigin(toBt(t.translation()));
-    const Eigen::Quaterniond q(t.linear());
-    out.setRotation(
-        btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w())));
-    return out;
-  };
   btRigidBody* chassis = w.addBody(params.chassis_mass_kg, w.chassis_shape.get(),
-                                   btPose(base * Eigen::Translation3d(0, 0, chassis_z)));
+                                   toBt(base * Eigen::Translation3d(0, 0, chassis_z)));
   for (int k = 0; k < 4; ++k) {
     const double x = (k < 2 ? 0.5 : -0.5) * robot.wheel_base_m;
     const double y = (k % 2 == 0 ? 0.5 : -0.5) * robot.track_width_m;
     btRigidBody* wheel = w.addBody(params.wheel_mass_kg, w.wheel_shape.get(),
-                                   btPose(base * Eigen::Translation3d(x, y, r)));
+                                   toBt(base * Eigen::Translation3d(x, y, r)));
     w.hinges.push_back(std::make_unique<btHingeConstraint>(
         *chassis, *wheel, btVector3(btScalar(x), btScalar(y), btScalar(r - chassis_z)),
         btVector3(0, 0, 0), btVector3(0, 1, 0), btVector3(0, 1, 0)));
@@ -195,11 +196,7 @@ void BulletWorld::drive(const Twist& command, double duration_s) {
 Eigen::Isometry3d BulletWorld::chassisPose() const {
   btTransform t;
   impl_->bodies[1]->getMotionState()->getWorldTransform(t);
-  const btQuaternion q = t.getRotation();
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).toRotationMatrix();
-  out.translation() = fromBt(t.getOrigin());
-  return out;
+  return fromBt(t);
 }
 
 Pose2 BulletWorld::planarPose() const {

@@ -2,22 +2,13 @@
 
 #include "terranav/terrain/map_io.hpp"
 
-#include <filesystem>
-
 #include "terranav/core/error.hpp"
 #include "terranav/core/text_io.hpp"
 
 namespace terranav {
-namespace {
-
-std::string extensionOf(const std::string& path) {
-  return io::lowerCase(std::filesystem::path(path).extension().string());
-}
-
-}  // namespace
 
 ElevationMap loadElevationMap(const std::string& path) {
-  const std::string ext = extensionOf(path);
+  const std::string ext = io::fileExtension(path);
   if (ext == ".xml") return loadAuthorsXmlMap(path);
   if (ext == ".asc") return loadAsciiGrid(path);
   if (ext == ".png") return loadPngHeightmap(path);
@@ -25,7 +16,7 @@ ElevationMap loadElevationMap(const std::string& path) {
 }
 
 void saveElevationMap(const ElevationMap& map, const std::string& path) {
-  const std::string ext = extensionOf(path);
+  const std::string ext = io::fileExtension(path);
   if (ext == ".xml") return saveAuthorsXmlMap(map, path);
   if (ext == ".asc") return saveAsciiGrid(map, path);
   if (ext == ".png") return savePngHeightmap(map, path);

@@ -25,10 +25,7 @@ ElevationMap tiltedPlane(double slope_x) {
 
 // Camera at (x, y, z) with the given pitch (positive = looking down), yaw 0.
 Eigen::Isometry3d cameraAt(double x, double y, double z, double pitch_down) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = Eigen::Vector3d(x, y, z);
-  t.linear() = Eigen::AngleAxisd(pitch_down, Eigen::Vector3d::UnitY()).toRotationMatrix();
-  return t;
+  return DepthCamera::mountedPose({x, y, z}, 0.0, pitch_down);
 }
 
 DepthCameraParams exactCamera() {

@@ -34,9 +34,7 @@ TEST(Mapping, RebuildsTheTerrainACameraSawWithinItsNoise) {
   ElevationMapper mapper(truth.geometry());
   RandomEngine rng(3);
   for (int k = 0; k < 5; ++k) {  // the robot drives along y = 4 towards the box
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    pose.translation() = Eigen::Vector3d(1.0 + 0.5 * k, 4.0, 0.6);
-    pose.linear() = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    const Eigen::Isometry3d pose = DepthCamera::mountedPose({1.0 + 0.5 * k, 4.0, 0.6}, 0.0, 0.5);
     const IntegrationSummary s = mapper.integrate(camera.capture(truth, pose, rng));
     EXPECT_GT(s.fused + s.initialised, s.points / 2) << s.toString();
     mapper.addMotionVariance(1e-6);

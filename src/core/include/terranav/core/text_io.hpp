@@ -5,6 +5,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -66,6 +67,11 @@ inline std::string lowerCase(std::string_view text) {
   std::string out(text);
   for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return out;
+}
+
+/// Extension of a file path with its dot, lower-cased (".pcd"); "" when there is none.
+inline std::string fileExtension(const std::string& path) {
+  return lowerCase(std::filesystem::path(path).extension().string());
 }
 
 /// The items with `separator` between them ("a, b, c"), for option help and error messages.

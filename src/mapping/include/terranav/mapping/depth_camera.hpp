@@ -29,6 +29,11 @@ struct DepthCameraParams {
 
 class DepthCamera {
  public:
+  /// Camera pose at `position` (map frame) looking along heading yaw_rad, tilted pitch_down_rad
+  /// below the horizon (negative: up).
+  static Eigen::Isometry3d mountedPose(const Eigen::Vector3d& position, double yaw_rad,
+                                       double pitch_down_rad);
+
   /// Throws InputError for invalid parameters.
   explicit DepthCamera(DepthCameraParams params = {});
 
