@@ -1,1 +1,4 @@
-terranav_add_layer(NAME planners DIR ${CMAKE_CURRENT_SOURCE_DIR} DEPS terranav::costs terranav::robot terranav_ext::ompl PRIVATE_DEPS yaml-cpp)
+# Two layers: global planners (grid search and the OMPL adapter) and local controllers (MPPI),
+# so that a controller user never links OMPL.
+add_subdirectory(global)
+add_subdirectory(local)

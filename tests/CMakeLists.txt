@@ -33,7 +33,7 @@ function(terranav_add_test_program layer)
 endfunction()
 
 # A layer's tests: its own tests/<layer>/CMakeLists.txt when it needs more, else the glob above.
-foreach(_layer core terrain mapping robot costs planners sim viz navigation apps)
+foreach(_layer core terrain mapping robot costs planners controllers sim viz navigation experiments apps)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${_layer}/CMakeLists.txt")
     add_subdirectory(${_layer})
   elseif(TARGET terranav::${_layer})
