@@ -23,7 +23,7 @@
 #include "terranav/planners/global/grid_planner.hpp"
 #include "terranav/planners/global/terrain_planning.hpp"
 #include "terranav/terrain/map_io.hpp"
-#include "terranav/terrain/scenario.hpp"
+#include "terranav/navigation/scenario.hpp"
 
 namespace terranav {
 namespace {
@@ -67,7 +67,7 @@ Workload* workload(const std::string& name) {
   auto it = cache.find(name);
   if (it != cache.end()) return it->second.get();
   auto w = std::make_unique<Workload>();
-  PlanningSetup setup;
+  TerrainSetup setup;
   if (name.rfind("authors_map_", 0) == 0) {
     const std::string dir = defaultAuthorsDataDir();
     if (dir.empty()) return nullptr;

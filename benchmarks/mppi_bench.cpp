@@ -108,9 +108,7 @@ void BM_BareRolloutPlusLookup(benchmark::State& state) {
       acc.setZero();
       for (int t = 0; t < 50; ++t)
         for (int k = 0; k < 200; ++k)
-          acc[k] +=
-              model.table()[static_cast<std::size_t>(model.cellIndex(batch.x(k, t), batch.y(k, t)))]
-                  .slope_rad;
+          acc[k] += model.row(model.cellIndex(batch.x(k, t), batch.y(k, t)))[0];
       benchmark::DoNotOptimize(acc.data());
     }
   }

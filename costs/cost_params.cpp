@@ -1,132 +1,124 @@
 #include "terranav/costs/cost_params.hpp"
 
-#include <utility>
+#include <ostream>
 
 #include "terranav/core/error.hpp"
-#include "terranav/core/yaml_config.hpp"
+#include "terranav/core/param_table.hpp"
+#include "terranav/costs/cost_term.hpp"
 
 namespace terranav {
 
 namespace {
 
-void validateTerm(const CostTerm& term, const std::string& source, const std::string& key) {
-  TERRANAV_REQUIRE(std::isfinite(term.weight) && term.weight >= 0.0, source, key + ".cost_weight",
-                   "must be zero or positive", toText(term.weight));
-  TERRANAV_REQUIRE(std::isfinite(term.power) && term.power > 0.0, source, key + ".cost_power",
-                   "must be positive", toText(term.power));
+const ParamTable<CostParams>& modelTable() {
+  static const ParamTable<CostParams> table =
+      ParamTable<CostParams>()
+          .choice("method", &CostParams::method,
+                  {{"none", TerrainMethod::kNone},
+                   {"slope_traversability", TerrainMethod::kSlopeTraversability},
+                   {"slope_roughness", TerrainMethod::kSlopeRoughness}})
+          .choice("aggregation", &CostParams::aggregation,
+                  {{"sum", Aggregation::kSum}, {"max", Aggregation::kMax}})
+          .choice("evaluation", &CostParams::evaluation,
+                  {{"precomputed", TerrainEvaluation::kPrecomputed},
+                   {"reference", TerrainEvaluation::kReference}})
+          .number("collision_cost", &CostParams::collision_cost, ParamRange::kPositive)
+          .flag("require_clearance", &CostParams::require_clearance);
+  return table;
 }
 
-CostTerm readTerm(const ConfigNode& parent, const std::string& key, CostTerm term) {
-  if (!parent.has(key)) return term;
-  const ConfigNode node = parent.child(key);
-  node.allowOnly({"enabled", "cost_weight", "cost_power"});
-  node.read("enabled", term.enabled);
-  node.read("cost_weight", term.weight);
-  node.read("cost_power", term.power);
-  return term;
+const ParamTable<CostTerm>& weightTable() {
+  static const ParamTable<CostTerm> table =
+      ParamTable<CostTerm>()
+          .flag("enabled", &CostTerm::enabled)
+          .number("cost_weight", &CostTerm::weight, ParamRange::kNonNegative)
+          .number("cost_power", &CostTerm::power, ParamRange::kPositive);
+  return table;
+}
+
+void readTerm(const ConfigNode& node, TermSettings& term) {
+  std::vector<std::string> own;
+  for (const TermParamSpec& p : term.spec->params) own.emplace_back(p.key);
+  weightTable().readStrict(node, term, own);
+  for (std::size_t i = 0; i < own.size(); ++i) node.read(own[i], term.values[i]);
+  term.source = node.source() + ": " + node.path();
+}
+
+std::string numberText(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
 }
 
 }  // namespace
 
+double TermSettings::param(const char* key) const {
+  for (std::size_t i = 0; i < spec->params.size(); ++i)
+    if (std::string(key) == spec->params[i].key) return values[i];
+  throwInputError(source, key, "is not a parameter of term " + std::string(spec->name), key);
+}
+
+CostParams::CostParams(const CostTermRegistry& registry) {
+  for (const TermRegistration& r : registry.terms()) {
+    TermSettings t;
+    static_cast<CostTerm&>(t) = r.defaults;
+    t.spec = &r;
+    for (const TermParamSpec& p : r.params) t.values.push_back(p.default_value);
+    terms.push_back(std::move(t));
+  }
+}
+
+CostParams::CostParams() : CostParams(CostTermRegistry::builtin()) {}
+
+TermSettings& CostParams::term(const std::string& name) {
+  return const_cast<TermSettings&>(static_cast<const CostParams&>(*this).term(name));
+}
+
+const TermSettings& CostParams::term(const std::string& name) const {
+  std::string valid;
+  for (const TermSettings& t : terms) {
+    if (name == t.spec->name) return t;
+    valid += std::string(valid.empty() ? "" : ", ") + t.spec->name;
+  }
+  throwInputError("costs", name, "unknown cost term (valid: " + valid + ")", name);
+}
+
+bool CostParams::isActive(const TermSettings& t) const {
+  return t.enabled && (t.spec->method == nullptr || std::string(t.spec->method) == toString(method));
+}
+
 void CostParams::validate(const std::string& source) const {
-  const std::pair<const char*, const CostTerm*> terms[] = {
-      {"reference", &reference},
-      {"goal", &goal},
-      {"goal_angle", &goal_angle},
-      {"backward", &backward},
-      {"control_effort", &control_effort},
-      {"slope_traversability", &slope_traversability},
-      {"slope", &slope},
-      {"roughness", &roughness}};
-  for (const auto& [key, term] : terms) validateTerm(*term, source, key);
-  const std::pair<const char*, double> positive[] = {
-      {"footprint_radius", footprint_radius_m}, {"slope_crit", slope_crit_rad},
-      {"roughness_crit", roughness_crit_m},     {"effort_v_scale", effort_v_scale_mps},
-      {"effort_w_scale", effort_w_scale_radps}, {"collision_cost", collision_cost}};
-  for (const auto& [key, value] : positive)
-    TERRANAV_REQUIRE(std::isfinite(value) && value > 0.0, source, key, "must be positive",
-                     toText(value));
-  TERRANAV_REQUIRE(std::isfinite(inflation_radius_m) && inflation_radius_m > footprint_radius_m,
-                   source, "inflation_radius", "must be larger than footprint_radius",
-                   toText(inflation_radius_m));
-  TERRANAV_REQUIRE(std::isfinite(goal_angle_threshold_m) && goal_angle_threshold_m >= 0.0, source,
-                   "goal_angle_threshold", "must be zero or positive",
-                   toText(goal_angle_threshold_m));
+  modelTable().validate(*this, source);
+  for (const TermSettings& t : terms) {
+    const std::string key = t.spec->name;
+    weightTable().validate(t, source, key + ".");
+    for (std::size_t i = 0; i < t.values.size(); ++i) {
+      const char* expected = "";
+      TERRANAV_REQUIRE(inParamRange(t.values[i], t.spec->params[i].range, &expected), source,
+                       key + "." + t.spec->params[i].key, expected, toText(t.values[i]));
+    }
+  }
 }
 
 CostParams readCostParams(const ConfigNode& node, const CostParams& defaults) {
-  node.allowOnly({"aggregation",
-                  "evaluation",
-                  "method",
-                  "footprint_radius",
-                  "collision_cost",
-                  "inflation_radius",
-                  "slope_crit",
-                  "roughness_crit",
-                  "require_clearance",
-                  "goal_angle_threshold",
-                  "effort_v_scale",
-                  "effort_w_scale",
-                  "reference",
-                  "goal",
-                  "goal_angle",
-                  "backward",
-                  "control_effort",
-                  "slope_traversability",
-                  "slope",
-                  "roughness"});
   CostParams p = defaults;
-  if (node.has("aggregation")) {
-    const ConfigNode c = node.child("aggregation");
-    const std::string s = c.as<std::string>();
-    if (s == "sum")
-      p.aggregation = Aggregation::kSum;
-    else if (s == "max")
-      p.aggregation = Aggregation::kMax;
-    else
-      c.fail("expected sum or max");
-  }
-  if (node.has("evaluation")) {
-    const ConfigNode c = node.child("evaluation");
-    const std::string s = c.as<std::string>();
-    if (s == "precomputed")
-      p.evaluation = TerrainEvaluation::kPrecomputed;
-    else if (s == "reference")
-      p.evaluation = TerrainEvaluation::kReference;
-    else
-      c.fail("expected precomputed or reference");
-  }
-  if (node.has("method")) {
-    const ConfigNode c = node.child("method");
-    const std::string s = c.as<std::string>();
-    if (s == "none")
-      p.method = TerrainMethod::kNone;
-    else if (s == "slope_traversability")
-      p.method = TerrainMethod::kSlopeTraversability;
-    else if (s == "slope_roughness")
-      p.method = TerrainMethod::kSlopeRoughness;
-    else
-      c.fail("expected none, slope_traversability or slope_roughness");
-  }
-  node.read("footprint_radius", p.footprint_radius_m);
-  node.read("collision_cost", p.collision_cost);
-  node.read("inflation_radius", p.inflation_radius_m);
-  node.read("slope_crit", p.slope_crit_rad);
-  node.read("roughness_crit", p.roughness_crit_m);
-  node.read("require_clearance", p.require_clearance);
-  node.read("goal_angle_threshold", p.goal_angle_threshold_m);
-  node.read("effort_v_scale", p.effort_v_scale_mps);
-  node.read("effort_w_scale", p.effort_w_scale_radps);
-  p.reference = readTerm(node, "reference", p.reference);
-  p.goal = readTerm(node, "goal", p.goal);
-  p.goal_angle = readTerm(node, "goal_angle", p.goal_angle);
-  p.backward = readTerm(node, "backward", p.backward);
-  p.control_effort = readTerm(node, "control_effort", p.control_effort);
-  p.slope_traversability = readTerm(node, "slope_traversability", p.slope_traversability);
-  p.slope = readTerm(node, "slope", p.slope);
-  p.roughness = readTerm(node, "roughness", p.roughness);
+  std::vector<std::string> term_keys;
+  for (const TermSettings& t : p.terms) term_keys.emplace_back(t.spec->name);
+  modelTable().readStrict(node, p, term_keys);
+  for (TermSettings& t : p.terms)
+    if (node.has(t.spec->name)) readTerm(node.child(t.spec->name), t);
   p.validate(node.source() + (node.path().empty() ? "" : ": " + node.path()));
   return p;
+}
+
+void writeCostParams(const CostParams& p, std::ostream& out, const std::string& indent) {
+  modelTable().write(p, out, indent);
+  for (const TermSettings& t : p.terms) {
+    out << indent << t.spec->name << ": {" << weightTable().inlineText(t);
+    for (std::size_t i = 0; i < t.values.size(); ++i)
+      out << ", " << t.spec->params[i].key << ": " << numberText(t.values[i]);
+    out << "}\n";
+  }
 }
 
 const char* toString(Aggregation aggregation) {

@@ -8,6 +8,12 @@
 
 namespace terranav {
 
+namespace {
+
+constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
+
+}  // namespace
+
 TerrainCostModel::TerrainCostModel(const ElevationMap& map, const TerrainLayers& layers,
                                    const CostParams& params)
     : map_(map), layers_(layers), params_(params) {
@@ -20,6 +26,24 @@ TerrainCostModel::TerrainCostModel(const ElevationMap& map, const TerrainLayers&
                        matches(layers.distance_to_untraversable_m),
                    "terrain cost model", "layers", "analysis layers do not match the map size",
                    toText(layers.slope_rad.rows()) + "x" + toText(layers.slope_rad.cols()));
+  const TermContext context{params_.footprint_radius_m, params_.slope_crit_rad,
+                            params_.roughness_crit_m};
+  for (const TermSettings& t : params_.terms) {
+    if (!params_.isActive(t)) continue;
+    ActiveTerm a{&t, t.spec->make(t, context)};
+    if (a.model->isTerrain()) {
+      TERRANAV_REQUIRE(static_cast<int>(terrain_terms_.size()) < kMaxTerrainTerms, t.source,
+                       t.spec->name, "too many terrain terms at once",
+                       toText(terrain_terms_.size() + 1));
+      a.model->slot = static_cast<int>(terrain_terms_.size());
+      terrain_terms_.push_back(a.model.get());
+      needs_ |= a.model->needs();
+    }
+    terms_.push_back(std::move(a));
+  }
+  if (params_.method == TerrainMethod::kSlopeRoughness && params_.require_clearance)
+    needs_ |= kNeedsClearance;
+  stride_ = static_cast<int>(terrain_terms_.size()) + 1;
   origin_x_ = static_cast<float>(g.origin.x());
   origin_y_ = static_cast<float>(g.origin.y());
   inv_resolution_ = static_cast<float>(1.0 / g.resolution);
@@ -27,55 +51,70 @@ TerrainCostModel::TerrainCostModel(const ElevationMap& map, const TerrainLayers&
   size_y_f_ = static_cast<float>(g.size_y);
   size_x_ = g.size_x;
   off_map_index_ = static_cast<std::int32_t>(g.cellCount());
-  table_.resize(static_cast<std::size_t>(g.cellCount()) + 1);
+  buildTable();
+}
+
+TerrainCostModel::~TerrainCostModel() = default;
+
+void TerrainCostModel::buildTable() {
+  const GridGeometry& g = map_.geometry();
+  table_.assign((static_cast<std::size_t>(g.cellCount()) + 1) * stride_, 0.0f);
   for (int iy = 0; iy < g.size_y; ++iy) {
     for (int ix = 0; ix < g.size_x; ++ix) {
       const TerrainState s =
-          fromValues(layers.slope_rad(ix, iy), layers.roughness_m(ix, iy),
-                     layers.distance_to_untraversable_m(ix, iy), map.isKnown(ix, iy));
-      // Unknown values enter the table as 0 with the collision flag set, so sums stay finite.
-      table_[static_cast<std::size_t>(ix + size_x_ * iy)] =
-          Cell{std::isfinite(s.slope_rad) ? s.slope_rad : 0.0f,
-               std::isfinite(s.roughness_m) ? s.roughness_m : 0.0f, s.st_value,
-               s.collision ? 1.0f : 0.0f};
+          evaluate(inputsAt(ix, iy, 0, 0, TerrainEvaluation::kPrecomputed), map_.isKnown(ix, iy));
+      float* r = table_.data() + static_cast<std::size_t>(ix + size_x_ * iy) * stride_;
+      // Non-finite values enter the table as 0 with the collision flag set, so sums stay finite.
+      for (int j = 0; j < s.value_count; ++j) r[j] = std::isfinite(s.values[j]) ? s.values[j] : 0;
+      r[stride_ - 1] = s.collision ? 1.0f : 0.0f;
     }
   }
-  table_.back() = Cell{0.0f, 0.0f, 1.0f, 1.0f};
+  float* off = table_.data() + static_cast<std::size_t>(off_map_index_) * stride_;
+  for (std::size_t j = 0; j < terrain_terms_.size(); ++j) off[j] = terrain_terms_[j]->offMapValue();
+  off[stride_ - 1] = 1.0f;
 }
 
-float TerrainCostModel::slopeTraversabilityValue(float clearance_m) const {
-  // Inversely proportional to the clearance d, shifted so it is 1 at d = r and 0 at d = R:
-  // s(d) = (r/d - r/R) / (1 - r/R).
-  const float r = static_cast<float>(params_.footprint_radius_m);
-  const float big_r = static_cast<float>(params_.inflation_radius_m);
-  if (!(clearance_m < big_r)) return 0.0f;
-  if (clearance_m <= r) return 1.0f;
-  return (r / clearance_m - r / big_r) / (1.0f - r / big_r);
+int TerrainCostModel::termIndex(const std::string& name) const {
+  for (std::size_t i = 0; i < terms_.size(); ++i)
+    if (name == terms_[i].settings->spec->name) return static_cast<int>(i);
+  return -1;
 }
 
-TerrainState TerrainCostModel::fromValues(float slope, float rough, float clearance,
-                                          bool known) const {
-  TerrainState s;
-  s.slope_rad = slope;
-  s.roughness_m = rough;
-  s.clearance_m = clearance;
-  s.st_value = slopeTraversabilityValue(clearance);
-  switch (params_.method) {
-    case TerrainMethod::kNone:
-      s.known = known;
-      s.collision = !known;
-      break;
-    case TerrainMethod::kSlopeTraversability:
-      s.known = known && !std::isnan(clearance);
-      s.collision = !s.known || clearance < params_.footprint_radius_m;
-      break;
-    case TerrainMethod::kSlopeRoughness:
-      s.known = known && std::isfinite(slope) && std::isfinite(rough);
-      s.collision = !s.known || slope > params_.slope_crit_rad ||
-                    rough > params_.roughness_crit_m ||
-                    (params_.require_clearance && !(clearance >= params_.footprint_radius_m));
-      break;
+TerrainInputs TerrainCostModel::inputsAt(int ix, int iy, double x, double y,
+                                         TerrainEvaluation mode) const {
+  TerrainInputs in{layers_.slope_rad(ix, iy), layers_.roughness_m(ix, iy),
+                   layers_.distance_to_untraversable_m(ix, iy)};
+  if (mode == TerrainEvaluation::kPrecomputed) return in;
+  // Reference mode: the paper's literal per-point formulas at the exact position, for the
+  // inputs the active terms read.
+  in.slope_rad = in.roughness_m = kNaNf;
+  if (needs_ & kNeedsPlaneFit) {
+    const PlaneFit fit = referencePlaneFit(map_, {x, y}, params_.footprint_radius_m,
+                                           layers_.params.unknown_is_traversable);
+    if (fit.valid) {
+      in.slope_rad = static_cast<float>(fit.slope_rad);
+      in.roughness_m = static_cast<float>(fit.roughness_m);
+    }
   }
+  if (needs_ & kNeedsClearance)
+    in.clearance_m = static_cast<float>(
+        referenceDistanceToBlocked(layers_.traversable, map_.geometry(), {x, y}));
+  return in;
+}
+
+TerrainState TerrainCostModel::evaluate(const TerrainInputs& in, bool known) const {
+  TerrainState s;
+  s.inputs = in;
+  s.known = known;
+  s.collision = !known;
+  s.value_count = static_cast<int>(terrain_terms_.size());
+  for (std::size_t j = 0; j < terrain_terms_.size(); ++j) {
+    s.values[j] = terrain_terms_[j]->cellValue(in);
+    if (terrain_terms_[j]->cellCollision(in)) s.collision = true;
+  }
+  if (params_.method == TerrainMethod::kSlopeRoughness && params_.require_clearance &&
+      !(in.clearance_m >= params_.footprint_radius_m))
+    s.collision = true;
   return s;
 }
 
@@ -87,48 +126,36 @@ TerrainState TerrainCostModel::stateAt(double x, double y, TerrainEvaluation mod
   const std::optional<CellIndex> cell = map_.geometry().cellAt({x, y});
   if (!cell) {
     TerrainState off;
-    off.st_value = 1.0f;
+    off.inputs = {kNaNf, kNaNf, 0.0f};
     off.collision = true;
-    off.slope_rad = off.roughness_m = std::numeric_limits<float>::quiet_NaN();
+    off.value_count = static_cast<int>(terrain_terms_.size());
+    for (std::size_t j = 0; j < terrain_terms_.size(); ++j)
+      off.values[j] = terrain_terms_[j]->offMapValue();
     return off;
   }
-  const bool known = map_.isKnown(cell->ix, cell->iy);
-  if (mode == TerrainEvaluation::kPrecomputed) {
-    return fromValues(layers_.slope_rad(cell->ix, cell->iy),
-                      layers_.roughness_m(cell->ix, cell->iy),
-                      layers_.distance_to_untraversable_m(cell->ix, cell->iy), known);
-  }
-  // Reference mode: the paper's literal per-point formulas at the exact position.
-  float slope = std::numeric_limits<float>::quiet_NaN(), rough = slope;
-  if (params_.method != TerrainMethod::kSlopeTraversability) {
-    const PlaneFit fit = referencePlaneFit(map_, {x, y}, params_.footprint_radius_m,
-                                           layers_.params.unknown_is_traversable);
-    if (fit.valid) {
-      slope = static_cast<float>(fit.slope_rad);
-      rough = static_cast<float>(fit.roughness_m);
-    }
-  }
-  float clearance = layers_.distance_to_untraversable_m(cell->ix, cell->iy);
-  if (params_.method != TerrainMethod::kSlopeRoughness || params_.require_clearance)
-    clearance = static_cast<float>(
-        referenceDistanceToBlocked(layers_.traversable, map_.geometry(), {x, y}));
-  return fromValues(slope, rough, clearance, known);
+  return evaluate(inputsAt(cell->ix, cell->iy, x, y, mode), map_.isKnown(cell->ix, cell->iy));
+}
+
+void TerrainCostModel::referenceRow(float x, float y, float* out) const {
+  const TerrainState s = stateAt(x, y, TerrainEvaluation::kReference);
+  for (int j = 0; j < s.value_count; ++j) out[j] = std::isfinite(s.values[j]) ? s.values[j] : 0;
+  out[stride_ - 1] = s.collision ? 1.0f : 0.0f;
+}
+
+float TerrainCostModel::termValue(const std::string& name, double x, double y) const {
+  const int i = termIndex(name);
+  if (i < 0 || !terms_[static_cast<std::size_t>(i)].model->isTerrain()) return 0.0f;
+  return stateAt(x, y).values[static_cast<std::size_t>(terms_[i].model->slot)];
 }
 
 StateCost TerrainCostModel::stateCost(double x, double y) const {
   const TerrainState s = stateAt(x, y);
   StateCost c;
   c.collision = s.collision;
-  switch (params_.method) {
-    case TerrainMethod::kNone:
-      break;
-    case TerrainMethod::kSlopeTraversability:
-      c.cost = params_.slope_traversability.apply(s.st_value);
-      break;
-    case TerrainMethod::kSlopeRoughness:
-      c.cost = params_.slope.apply(std::isfinite(s.slope_rad) ? s.slope_rad : 0.0) +
-               params_.roughness.apply(std::isfinite(s.roughness_m) ? s.roughness_m : 0.0);
-      break;
+  for (const ActiveTerm& t : terms_) {
+    if (!t.model->isTerrain()) continue;
+    const float v = s.values[static_cast<std::size_t>(t.model->slot)];
+    c.cost += t.settings->apply(std::isfinite(v) ? v : 0.0);
   }
   return c;
 }

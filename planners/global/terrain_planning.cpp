@@ -8,24 +8,15 @@
 
 namespace terranav {
 
-TerrainPlanningContext::TerrainPlanningContext(ElevationMap map, const PlanningSetup& setup)
-    : setup_(setup) {
-  setup_.robot.validate("planning robot");
-  setup_.analysis.footprint_radius_m = setup_.robot.footprint_radius_m;
-  setup_.costs.footprint_radius_m = setup_.robot.footprint_radius_m;
-  setup_.costs.slope_crit_rad = setup_.robot.max_slope_rad;
-  setup_.costs.roughness_crit_m = setup_.robot.max_roughness_m;
-  map_ = std::make_unique<ElevationMap>(std::move(map));
-  layers_ = std::make_unique<TerrainLayers>(analyzeTerrain(*map_, setup_.analysis));
-  validity_ = std::make_unique<PoseValidity>(*map_, *layers_, setup_.robot, setup_.validity);
-  costs_ = std::make_unique<TerrainCostModel>(*map_, *layers_, setup_.costs);
-  search_grid_ = terrainCostGrid(*validity_, *costs_);
+TerrainPlanningContext::TerrainPlanningContext(ElevationMap elevation, const TerrainSetup& setup)
+    : model_(std::move(elevation), setup) {
+  search_grid_ = terrainCostGrid(validity(), costModel());
   eval_grid_ = search_grid_;
-  eval_grid_.free = validity_->baseMask();
-  for (int iy = 0; iy < map_->sizeY(); ++iy)
-    for (int ix = 0; ix < map_->sizeX(); ++ix) {
-      const Eigen::Vector2d c = map_->geometry().cellCenter({ix, iy});
-      if (costs_->stateCost(c.x(), c.y()).collision) eval_grid_.free(ix, iy) = 0;
+  eval_grid_.free = validity().baseMask();
+  for (int iy = 0; iy < map().sizeY(); ++iy)
+    for (int ix = 0; ix < map().sizeX(); ++ix) {
+      const Eigen::Vector2d c = map().geometry().cellCenter({ix, iy});
+      if (costModel().stateCost(c.x(), c.y()).collision) eval_grid_.free(ix, iy) = 0;
     }
 }
 
@@ -39,12 +30,12 @@ PathMetrics TerrainPlanningContext::evaluate(const Path& path) const {
   for (const Pose2& p : path) points.push_back(p.position());
   m.cost = polylineCost(eval_grid_, points);
   m.valid = std::isfinite(m.cost);
-  const double step = 0.25 * map_->resolution();
+  const double step = 0.25 * map().resolution();
   const auto sample = [&](const Pose2& q) {
-    const PoseFault f = validity_->check(q);
+    const PoseFault f = validity().check(q);
     if (f != PoseFault::kNone && m.first_fault == PoseFault::kNone) m.first_fault = f;
-    m.min_clearance_m = std::min(m.min_clearance_m, validity_->clearance(q.position()));
-    const double s = validity_->slope(q.position());
+    m.min_clearance_m = std::min(m.min_clearance_m, validity().clearance(q.position()));
+    const double s = validity().slope(q.position());
     if (std::isfinite(s)) m.max_slope_rad = std::max(m.max_slope_rad, s);
   };
   sample(path.front());

@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <thread>
 
 #include "terranav/core/error.hpp"
-#include "terranav/core/yaml_config.hpp"
+#include "terranav/core/param_table.hpp"
 
 namespace terranav {
 
@@ -18,122 +17,47 @@ struct MppiController::Block {
   Eigen::ArrayXf costs;
 };
 
+namespace {
+
+const ParamTable<MppiParams>& mppiTable() {
+  static const ParamTable<MppiParams> table =
+      ParamTable<MppiParams>()
+          .integer("batch_size", &MppiParams::batch_size, 1)
+          .integer("time_steps", &MppiParams::time_steps, 1)
+          .integer("iteration_count", &MppiParams::iteration_count, 1)
+          .number("model_dt", &MppiParams::model_dt, ParamRange::kPositive)
+          .number("temperature", &MppiParams::temperature, ParamRange::kPositive)
+          .number("vx_std", &MppiParams::vx_std, ParamRange::kNonNegative)
+          .number("wz_std", &MppiParams::wz_std, ParamRange::kNonNegative)
+          .flag("warm_start", &MppiParams::warm_start)
+          .flag("predefined_cold_start", &MppiParams::predefined_cold_start)
+          .flag("predefined_every_step", &MppiParams::predefined_every_step)
+          .flag("include_mean_sample", &MppiParams::include_mean_sample)
+          .integer("threads", &MppiParams::threads, 1)
+          .integer("seed", &MppiParams::seed, 0)
+          .check([](const MppiParams& p, const std::string& source) {
+            TERRANAV_REQUIRE(p.threads <= p.batch_size, source, "threads",
+                             "must be between 1 and batch_size", toText(p.threads));
+          });
+  return table;
+}
+
+}  // namespace
+
 void MppiParams::validate(const std::string& source) const {
-  TERRANAV_REQUIRE(batch_size > 0, source, "batch_size", "must be positive", toText(batch_size));
-  TERRANAV_REQUIRE(time_steps > 0, source, "time_steps", "must be positive", toText(time_steps));
-  TERRANAV_REQUIRE(iteration_count > 0, source, "iteration_count", "must be positive",
-                   toText(iteration_count));
-  TERRANAV_REQUIRE(std::isfinite(model_dt) && model_dt > 0.0, source, "model_dt",
-                   "must be positive", toText(model_dt));
-  TERRANAV_REQUIRE(std::isfinite(temperature) && temperature > 0.0, source, "temperature",
-                   "must be positive", toText(temperature));
-  TERRANAV_REQUIRE(std::isfinite(vx_std) && vx_std >= 0.0, source, "vx_std",
-                   "must be a finite number >= 0", toText(vx_std));
-  TERRANAV_REQUIRE(std::isfinite(wz_std) && wz_std >= 0.0, source, "wz_std",
-                   "must be a finite number >= 0", toText(wz_std));
-  TERRANAV_REQUIRE(threads > 0 && threads <= batch_size, source, "threads",
-                   "must be between 1 and batch_size", toText(threads));
+  mppiTable().validate(*this, source);
   limits.validate(source);
 }
 
 MppiParams readMppiParams(const ConfigNode& node, const MppiParams& defaults) {
-  node.allowOnly({"batch_size", "time_steps", "iteration_count", "model_dt", "temperature",
-                  "vx_std", "wz_std", "vx_max", "vx_min", "wz_max", "ax_max", "az_max",
-                  "warm_start", "predefined_cold_start", "predefined_every_step",
-                  "include_mean_sample", "threads", "seed"});
   MppiParams p = defaults;
-  node.read("batch_size", p.batch_size);
-  node.read("time_steps", p.time_steps);
-  node.read("iteration_count", p.iteration_count);
-  node.read("model_dt", p.model_dt);
-  node.read("temperature", p.temperature);
-  node.read("vx_std", p.vx_std);
-  node.read("wz_std", p.wz_std);
-  node.read("vx_max", p.limits.v_max_mps);
-  node.read("vx_min", p.limits.v_min_mps);
-  node.read("wz_max", p.limits.w_max_radps);
-  node.read("ax_max", p.limits.v_acc_max);
-  node.read("az_max", p.limits.w_acc_max);
-  node.read("warm_start", p.warm_start);
-  node.read("predefined_cold_start", p.predefined_cold_start);
-  node.read("predefined_every_step", p.predefined_every_step);
-  node.read("include_mean_sample", p.include_mean_sample);
-  node.read("threads", p.threads);
-  node.read("seed", p.seed);
+  mppiTable().readStrict(node, p);
   p.validate(node.source() + (node.path().empty() ? "" : ": " + node.path()));
   return p;
 }
 
-ControllerPreset loadControllerPreset(const std::string& path) {
-  const ConfigNode root = ConfigNode::loadFile(path);
-  root.allowOnly({"name", "description", "mppi", "costs", "terrain"});
-  ControllerPreset preset;
-  preset.source_file = path;
-  root.read("name", preset.name);
-  root.read("description", preset.description);
-  if (root.has("mppi")) preset.mppi = readMppiParams(root.child("mppi"));
-  if (root.has("costs")) preset.costs = readCostParams(root.child("costs"));
-  if (root.has("terrain")) {
-    const ConfigNode t = root.child("terrain");
-    t.allowOnly({"footprint_radius_m", "sock_delta_m", "sock_lambda", "sock_alpha",
-                 "unknown_is_traversable"});
-    t.read("footprint_radius_m", preset.terrain.footprint_radius_m);
-    t.read("sock_delta_m", preset.terrain.sock_delta_m);
-    t.read("sock_lambda", preset.terrain.sock_lambda);
-    t.read("sock_alpha", preset.terrain.sock_alpha);
-    t.read("unknown_is_traversable", preset.terrain.unknown_is_traversable);
-    preset.terrain.validate(path.c_str());
-  }
-  if (preset.name.empty()) preset.name = path;
-  return preset;
-}
-
-std::string toYaml(const ControllerPreset& p) {
-  std::ostringstream o;
-  const auto term = [&](const char* key, const CostTerm& t) {
-    o << "    " << key << ": {enabled: " << (t.enabled ? "true" : "false")
-      << ", cost_weight: " << t.weight << ", cost_power: " << t.power << "}\n";
-  };
-  const MppiParams& m = p.mppi;
-  const CostParams& c = p.costs;
-  o << "name: " << p.name << "\n"
-    << "mppi:\n"
-    << "  batch_size: " << m.batch_size << "\n  time_steps: " << m.time_steps
-    << "\n  iteration_count: " << m.iteration_count << "\n  model_dt: " << m.model_dt
-    << "\n  temperature: " << m.temperature << "\n  vx_std: " << m.vx_std
-    << "\n  wz_std: " << m.wz_std << "\n  vx_max: " << m.limits.v_max_mps
-    << "\n  vx_min: " << m.limits.v_min_mps << "\n  wz_max: " << m.limits.w_max_radps
-    << "\n  ax_max: " << m.limits.v_acc_max << "\n  az_max: " << m.limits.w_acc_max
-    << "\n  warm_start: " << (m.warm_start ? "true" : "false")
-    << "\n  predefined_cold_start: " << (m.predefined_cold_start ? "true" : "false")
-    << "\n  predefined_every_step: " << (m.predefined_every_step ? "true" : "false")
-    << "\n  include_mean_sample: " << (m.include_mean_sample ? "true" : "false")
-    << "\n  threads: " << m.threads << "\n  seed: " << m.seed << "\n"
-    << "costs:\n"
-    << "    method: " << toString(c.method) << "\n    aggregation: " << toString(c.aggregation)
-    << "\n    evaluation: " << toString(c.evaluation)
-    << "\n    footprint_radius: " << c.footprint_radius_m
-    << "\n    collision_cost: " << c.collision_cost
-    << "\n    inflation_radius: " << c.inflation_radius_m
-    << "\n    slope_crit: " << c.slope_crit_rad << "\n    roughness_crit: " << c.roughness_crit_m
-
-    << "\n    goal_angle_threshold: " << c.goal_angle_threshold_m << "\n";
-  // Written only when set: the default (false) keeps the text of the authors' presets as it was.
-  if (c.require_clearance) o << "    require_clearance: true\n";
-  term("reference", c.reference);
-  term("goal", c.goal);
-  term("goal_angle", c.goal_angle);
-  term("backward", c.backward);
-  term("control_effort", c.control_effort);
-  term("slope_traversability", c.slope_traversability);
-  term("slope", c.slope);
-  term("roughness", c.roughness);
-  o << "terrain:\n  footprint_radius_m: " << p.terrain.footprint_radius_m
-    << "\n  sock_delta_m: " << p.terrain.sock_delta_m
-    << "\n  sock_lambda: " << p.terrain.sock_lambda << "\n  sock_alpha: " << p.terrain.sock_alpha
-    << "\n  unknown_is_traversable: " << (p.terrain.unknown_is_traversable ? "true" : "false")
-    << "\n";
-  return o.str();
+void writeMppiParams(const MppiParams& params, std::ostream& out, const std::string& indent) {
+  mppiTable().write(params, out, indent);
 }
 
 MppiController::MppiController(const TrajectoryCost& cost, const MppiParams& params)
@@ -145,7 +69,7 @@ MppiController::MppiController(const TrajectoryCost& cost, const MppiParams& par
     block->offset = k * b / n;
     const int size = k * (b + 1) / n - block->offset;
     block->batch.resize(size, t);
-    block->scratch.resize(size);
+    block->scratch = cost_.makeScratch(size);
     block->costs.resize(size);
     blocks_.push_back(std::move(block));
   }

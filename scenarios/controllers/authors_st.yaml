@@ -1,5 +1,7 @@
 # The authors' Slope-Traversability parameter set (authors-experiments/data/config_trav.xml),
 # translated key by key. Keys follow Nav2's MPPI controller where the meaning is the same.
+# The authors' footprint_radius (0.3 m), v_limit, w_limit, max_v_acc, max_w_acc, slope_crit and
+# roughness_crit are robot values: scenarios/robots/mppi_disk.yaml holds them.
 name: authors_st
 description: "Authors' MPPI, Slope-Traversability cost (config_trav.xml)"
 mppi:
@@ -10,11 +12,6 @@ mppi:
   temperature: 0.25        # temperature
   vx_std: 0.1              # v_std
   wz_std: 0.5              # w_std
-  vx_max: 0.5              # v_limit
-  vx_min: -0.5             # v_limit (symmetric)
-  wz_max: 1.3              # w_limit
-  ax_max: 1.0              # max_v_acc
-  az_max: 2.0              # max_w_acc
   warm_start: true
   predefined_cold_start: true   # predefined_trajectories_on_cold_start
   include_mean_sample: false
@@ -23,21 +20,15 @@ costs:
   method: slope_traversability  # obstacle_avoidance_method
   aggregation: max         # the authors' code: maximum along the rollout, critical values
   evaluation: precomputed
-  footprint_radius: 0.3    # footprint_radius
-  inflation_radius: 0.75   # inflation_radius
-  slope_crit: 0.2          # slope_crit
-  roughness_crit: 0.01     # roughness_crit
-  goal_angle_threshold: 0.2  # threshold_to_consider_goal_angle
   reference: {enabled: true, cost_weight: 2.0, cost_power: 1.0}    # reference_cost_*
   goal: {enabled: true, cost_weight: 30.0, cost_power: 1.0}        # goal_cost_*
-  goal_angle: {enabled: true, cost_weight: 1.0, cost_power: 1.0}   # goal_angle_cost_*
+  goal_angle: {enabled: true, cost_weight: 1.0, cost_power: 1.0, threshold: 0.2}   # goal_angle_cost_*
   backward: {enabled: true, cost_weight: 50.0, cost_power: 1.0}    # backward_motion_cost_weight
   control_effort: {enabled: false, cost_weight: 1.0, cost_power: 1.0}
-  slope_traversability: {enabled: true, cost_weight: 20.0, cost_power: 1.0}  # slope_traversability_cost_*
+  slope_traversability: {enabled: true, cost_weight: 20.0, cost_power: 1.0, inflation_radius: 0.75}  # slope_traversability_cost_*
   slope: {enabled: true, cost_weight: 10.0, cost_power: 1.0}       # slope_cost_*
   roughness: {enabled: true, cost_weight: 1000.0, cost_power: 1.0} # roughness_cost_*
 terrain:
-  footprint_radius_m: 0.3  # footprint_radius
   sock_delta_m: 0.15       # slope_traversability_delta
   sock_lambda: 5.0         # slope_traversability_lambda
   sock_alpha: 0.5          # slope_traversability_alpha

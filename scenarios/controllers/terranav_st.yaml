@@ -1,5 +1,7 @@
 # Tuned Slope-Traversability preset: authors_st.yaml with changes to beat the authors' Table 1 (each changed
 # line is commented). Keys follow Nav2's MPPI controller where the meaning is the same.
+# Footprint radius, velocity and acceleration limits and the critical slope and roughness are
+# the robot's (scenarios/robots/), not the controller's.
 name: terranav_st
 description: "Tuned MPPI, Slope-Traversability cost"
 mppi:
@@ -10,11 +12,6 @@ mppi:
   temperature: 0.25        # temperature
   vx_std: 0.1              # v_std
   wz_std: 0.5              # w_std
-  vx_max: 0.5              # v_limit
-  vx_min: -0.5             # v_limit (symmetric)
-  wz_max: 1.3              # w_limit
-  ax_max: 1.0              # max_v_acc
-  az_max: 2.0              # max_w_acc
   warm_start: true
   predefined_cold_start: true
   predefined_every_step: true
@@ -24,21 +21,15 @@ costs:
   method: slope_traversability  # obstacle_avoidance_method
   aggregation: max         # the authors' code: maximum along the rollout, critical values
   evaluation: precomputed
-  footprint_radius: 0.3    # footprint_radius
-  inflation_radius: 0.5    # closer to edges: shorter detours
-  slope_crit: 0.2          # slope_crit
-  roughness_crit: 0.01     # roughness_crit
-  goal_angle_threshold: 0.2  # threshold_to_consider_goal_angle
   reference: {enabled: true, cost_weight: 2.0, cost_power: 1.0}    # reference_cost_*
   goal: {enabled: true, cost_weight: 30.0, cost_power: 1.0}        # goal_cost_*
-  goal_angle: {enabled: true, cost_weight: 1.0, cost_power: 1.0}   # goal_angle_cost_*
+  goal_angle: {enabled: true, cost_weight: 1.0, cost_power: 1.0, threshold: 0.2}   # goal_angle_cost_*
   backward: {enabled: true, cost_weight: 50.0, cost_power: 1.0}    # backward_motion_cost_weight
   control_effort: {enabled: false, cost_weight: 1.0, cost_power: 1.0}
-  slope_traversability: {enabled: true, cost_weight: 10.0, cost_power: 1.0}  # halved: shorter detours
+  slope_traversability: {enabled: true, cost_weight: 10.0, cost_power: 1.0, inflation_radius: 0.5}  # weight halved, inflation 0.75 -> 0.5: closer to edges, shorter detours
   slope: {enabled: true, cost_weight: 10.0, cost_power: 1.0}       # slope_cost_*
   roughness: {enabled: true, cost_weight: 1000.0, cost_power: 1.0} # roughness_cost_*
 terrain:
-  footprint_radius_m: 0.3  # footprint_radius
   sock_delta_m: 0.15       # slope_traversability_delta
   sock_lambda: 5.0         # slope_traversability_lambda
   sock_alpha: 0.5          # slope_traversability_alpha

@@ -13,7 +13,11 @@ track_width_m: 0.20
 clearance_m: 0.02
 com_height_m: 0.07
 max_v_mps: 0.5
+min_v_mps: -0.5
 max_w_radps: 1.3
+# Acceleration limits of the authors' MPPI configs (max_v_acc, max_w_acc).
+max_v_acc_mps2: 1.0
+max_w_acc_radps2: 2.0
 # Critical slope and roughness of the authors' configs (slope_crit, roughness_crit).
 max_slope_rad: 0.2
 max_roughness_m: 0.01

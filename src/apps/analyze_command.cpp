@@ -11,6 +11,7 @@
 #include <limits>
 #include <memory>
 #include <sstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,7 @@ struct AnalyzeOptions {
   std::string export_dir;
   std::string summary_file;
   TerrainAnalysisParams params;
+  std::optional<double> radius_m;  ///< --radius; unset = the robot's footprint radius
   int width_px = 900;
 };
 
@@ -132,9 +134,12 @@ void exportLayers(const AnalyzeOptions& o, const std::string& name, const Elevat
   }
 }
 
-void runAnalyze(const AnalyzeOptions& o) {
+void runAnalyze(const AnalyzeOptions& options) {
+  const Scenario scenario = loadInput(options.input, options.authors_data);
+  // The footprint radius is the scenario robot's unless --radius overrides it by name.
+  AnalyzeOptions o = options;
+  o.params.footprint_radius_m = o.radius_m.value_or(scenario.robot.footprint_radius_m);
   o.params.validate("analyze options");
-  const Scenario scenario = loadInput(o.input, o.authors_data);
   const ElevationMap& map = scenario.map;
   const std::string name = displayName(scenario, o.input);
 
@@ -169,7 +174,9 @@ void runAnalyze(const AnalyzeOptions& o) {
                        : std::string("no known cell")},
       {"known", percent(known, cells) + " (" + std::to_string(known) + " of " +
                     std::to_string(g.cellCount()) + " cells)"},
-      {"parameters", "radius " + fixed(o.params.footprint_radius_m, 3) + " m, delta " +
+      {"parameters", "radius " + fixed(o.params.footprint_radius_m, 3) + " m (" +
+                         (o.radius_m ? std::string("--radius") : "robot " + scenario.robot.name) +
+                         "), delta " +
                          fixed(o.params.sock_delta_m, 3) + " m (" +
                          std::to_string(o.params.sockDeltaCells(g.resolution)) +
                          " cells), lambda " + fixed(o.params.sock_lambda, 3) + ", alpha " +
@@ -221,9 +228,10 @@ void addAnalyzeCommand(CLI::App& app) {
   cmd->add_option("--summary", o->summary_file,
                   "Also write the summary as a Markdown table (without the timing)")
       ->type_name("FILE.md");
-  cmd->add_option("--radius", o->params.footprint_radius_m, "Plane-fit / step-height disk radius")
-      ->type_name("M")
-      ->capture_default_str();
+  cmd->add_option("--radius", o->radius_m,
+                  "Plane-fit / step-height disk radius (default: the scenario robot's footprint "
+                  "radius, 0.3 m for a bare map)")
+      ->type_name("M");
   cmd->add_option("--delta", o->params.sock_delta_m, "Sock's Delta (rounded to whole cells)")
       ->type_name("M")
       ->capture_default_str();

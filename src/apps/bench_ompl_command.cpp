@@ -39,6 +39,7 @@
 #include <ompl/util/Console.h>
 
 #include "cli_common.hpp"
+#include "terranav/navigation/run_setup.hpp"
 #include "commands.hpp"
 #include "terranav/core/atomic_file.hpp"
 #include "terranav/core/error.hpp"
@@ -70,6 +71,7 @@ struct BenchOmplOptions {
   double time_limit_s = 1.0;
   std::uint32_t seed = 1;
   bool no_resume = false;
+  std::string costs;  ///< controller preset whose costs the planners use ("" = built-in)
 };
 
 /// One run's metrics, as written to runs.tsv.
@@ -534,6 +536,9 @@ void runBenchOmpl(const BenchOmplOptions& o_in) {
                                    "--output-dir",
                                    o.output_dir};
   if (!o_in.planners.empty()) args.insert(args.end(), {"--planners", io::joined(o.planners, ",")});
+  const std::string costs_file =
+      o.costs.empty() ? "" : controllerPresetPath(o.costs, o.source_dir, "bench ompl", "--costs");
+  if (!costs_file.empty()) args.insert(args.end(), {"--costs", o.costs});
   args.push_back("--scenarios");
   for (const auto& s : o.scenarios) args.push_back(s);
   const RunInfo info = commandRunInfo(args, o.source_dir);
@@ -544,11 +549,11 @@ void runBenchOmpl(const BenchOmplOptions& o_in) {
     auto m = std::make_unique<BenchMap>();
     m->scenario = loadInput(file, o.authors_data, "--scenarios");
     m->name = displayName(m->scenario, file);
-    PlanningSetup setup;
-    if (!m->scenario.robot_file.empty()) setup.robot = loadRobotParams(m->scenario.robot_file);
-    m->ctx = std::make_unique<TerrainPlanningContext>(m->scenario.map, setup);
+    m->ctx = std::make_unique<TerrainPlanningContext>(
+        m->scenario.map, scenarioTerrainSetup(m->scenario, costs_file));
     m->queries = pickQueries(*m->ctx, m->scenario.tasks, o.queries);
     m->content_key = mapContentKey(m->scenario);
+    if (!costs_file.empty()) m->content_key += " costs " + hex8(hashText(readFile(costs_file)));
     std::cout << m->name << ": " << m->queries.size() << " queries" << std::endl;
     maps.push_back(std::move(m));
   }
@@ -681,6 +686,9 @@ void addBenchOmplCommand(CLI::App& app) {
   cmd->add_option("--objective", o->objective, "terrain or length")->capture_default_str();
   cmd->add_option("--seed", o->seed, "OMPL seed, set once per run")->capture_default_str();
   cmd->add_option("--output-dir", o->output_dir, "Output folder")->capture_default_str();
+  cmd->add_option("--costs", o->costs,
+                  "Controller preset (file or name) whose costs, Sock parameters and robot "
+                  "overrides the planners use (default: the built-in costs)");
   cmd->add_flag("--no-resume", o->no_resume,
                 "Rerun experiments already finished in <output>/.runs");
   cmd->add_option("--source-dir", o->source_dir,

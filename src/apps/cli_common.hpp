@@ -16,7 +16,7 @@
 #include <CLI/CLI.hpp>
 
 #include "terranav/core/run_info.hpp"
-#include "terranav/terrain/scenario.hpp"
+#include "terranav/navigation/scenario.hpp"
 
 namespace terranav::apps {
 

@@ -1,6 +1,5 @@
 // terranav follow: one task of a scenario with an MPPI controller preset, rendered as a figure.
 
-#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -9,10 +8,11 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "terranav/core/error.hpp"
-#include "terranav/costs/terrain_cost_model.hpp"
+#include "terranav/costs/terrain_model.hpp"
 #include "terranav/costs/trajectory_cost.hpp"
 #include "terranav/navigation/path_follower.hpp"
-#include "terranav/terrain/terrain_analysis.hpp"
+#include "terranav/navigation/run_setup.hpp"
+#include "terranav/planners/local/controller_preset.hpp"
 #include "terranav/viz/map_figure.hpp"
 #include "terranav/viz/path_csv.hpp"
 
@@ -31,33 +31,29 @@ struct FollowCommandOptions {
   std::uint64_t seed = 1;
 };
 
-/// A preset path: an existing file, else <source>/scenarios/controllers/<name>.yaml.
+/// The preset: --controller (file or name), else the scenario's, else authors_sr.
 std::string resolvePreset(const FollowCommandOptions& o, const Scenario& scenario) {
-  if (o.controller.empty()) {
-    if (!scenario.controller_file.empty()) return scenario.controller_file;
-    return o.source_dir + "/scenarios/controllers/authors_sr.yaml";
-  }
-  if (std::filesystem::exists(o.controller)) return o.controller;
-  const std::string named = o.source_dir + "/scenarios/controllers/" + o.controller + ".yaml";
-  TERRANAV_REQUIRE(std::filesystem::exists(named), "follow", "--controller",
-                   "neither a file nor a preset in " + o.source_dir + "/scenarios/controllers",
-                   o.controller);
-  return named;
+  if (o.controller.empty() && !scenario.controller_file.empty()) return scenario.controller_file;
+  return controllerPresetPath(o.controller.empty() ? "authors_sr" : o.controller, o.source_dir,
+                              "follow", "--controller");
 }
 
 void runFollow(const FollowCommandOptions& o) {
   const Scenario scenario = loadInput(o.input, o.authors_data);
   const NavTask* task = &findTask(scenario, o.input, o.task_id);
   const ControllerPreset preset = loadControllerPreset(resolvePreset(o, scenario));
-  const TerrainLayers layers = analyzeTerrain(scenario.map, preset.terrain);
-  const TerrainLayers safety_layers = analyzeTerrain(scenario.map, {});
-  const TerrainCostModel terrain(scenario.map, layers, preset.costs);
-  const TrajectoryCost cost(terrain);
-  MppiParams params = preset.mppi;
+  const ControllerSetup setup = resolveController(preset, scenario.robot);
+  const TerrainModel terrain(scenario.map, setup.terrain);
+  const TrajectoryCost cost(terrain.costModel());
+  MppiParams params = setup.mppi;
   params.seed = o.seed;
   MppiController controller(cost, params);
-  const PoseValidity validity(scenario.map, safety_layers, RobotParams{});
-  const FollowResult r = followTask(controller, validity, *task);
+  // Safety is judged with the scenario's robot and the paper's analysis, whatever the preset.
+  TerrainSetup safety_setup;
+  safety_setup.robot = scenario.robot;
+  const TerrainModel safety(scenario.map, safety_setup);
+  const FollowResult r = followTask(controller, safety.validity(), *task);
+  std::cout << "robot: " << setup.terrain.describeRobot() << "\n";
 
   double control_mean = 0;
   for (double t : r.control_time_s) control_mean += t;
@@ -82,7 +78,7 @@ void runFollow(const FollowCommandOptions& o) {
   spec.colour_bar_label = "elevation [m]";
   viz::Figure figure = viz::elevationFigure(scenario.map, spec);
   const viz::Rgba untraversable{0.35, 0.0, 0.45, 0.45};
-  figure.drawMask(safety_layers.traversable, 0, untraversable);
+  figure.drawMask(safety.layers().traversable, 0, untraversable);
   figure.addLegendEntry("untraversable", untraversable);
   viz::LineStyle straight;
   straight.colour = {0.2, 0.2, 0.2, 0.8};

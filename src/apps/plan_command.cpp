@@ -16,6 +16,7 @@
 #include "terranav/core/error.hpp"
 #include "terranav/core/text_io.hpp"
 #include "terranav/core/yaml_config.hpp"
+#include "terranav/navigation/run_setup.hpp"
 #include "terranav/planners/global/global_planner.hpp"
 #include "terranav/planners/global/ompl_adapter.hpp"
 #include "terranav/viz/map_figure.hpp"
@@ -34,6 +35,8 @@ struct PlanCommandOptions {
   double time_limit_s = 1.0;
   std::string objective = "terrain";
   std::string params_file;
+  std::string costs;
+  std::string source_dir = sourceDirDefault();
   std::string csv;
   std::string png;
   std::uint32_t seed = 1;
@@ -128,8 +131,8 @@ void runPlan(const PlanCommandOptions& o) {
       params = std::make_unique<ConfigNode>(all_params->child(o.planner));
     request.planner_params = params.get();
   }
-  PlanningSetup setup;
-  if (!scenario.robot_file.empty()) setup.robot = loadRobotParams(scenario.robot_file);
+  const TerrainSetup setup = scenarioTerrainSetup(
+      scenario, o.costs.empty() ? "" : controllerPresetPath(o.costs, o.source_dir, "plan", "--costs"));
   const TerrainPlanningContext context(scenario.map, setup);
   if (all_params) {
     // Every section is checked, not only the chosen planner's: a typo elsewhere in the file
@@ -162,7 +165,8 @@ void runPlan(const PlanCommandOptions& o) {
                       : std::string("INVALID (") + toString(r.metrics.first_fault) + ")");
   else
     std::cout << ", time " << r.time_s << " s";
-  std::cout << ", " << r.path.size() << " poses\n";
+  std::cout << ", " << r.path.size() << " poses\n"
+            << "robot: " << context.setup().describeRobot() << "\n";
 
   if (!o.csv.empty() && !r.path.empty()) {
     viz::writePathCsv(r.path, o.csv);
@@ -210,6 +214,11 @@ void addPlanCommand(CLI::App& app) {
   cmd->add_option("--planner-params", o->params_file,
                   "YAML file {planner: {parameter: value}} of OMPL planner parameters");
   cmd->add_option("--seed", o->seed, "OMPL seed (set once per process)")->capture_default_str();
+  cmd->add_option("--costs", o->costs,
+                  "Controller preset (file or name in scenarios/controllers) whose costs, Sock "
+                  "parameters and robot overrides the planner uses (default: the built-in costs)");
+  cmd->add_option("--source-dir", o->source_dir,
+                  "Repository root holding scenarios/ (default: $TERRANAV_SOURCE_DIR or .)");
   cmd->add_option("--output,-o", o->csv, "Write the path as CSV (x,y,yaw)");
   cmd->add_option("--png", o->png, "Render the path on the map into this PNG");
   cmd->callback([o] { runPlan(*o); });

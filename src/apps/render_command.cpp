@@ -72,7 +72,9 @@ void runRender(const RenderOptions& o) {
   viz::Figure figure = viz::elevationFigure(map, spec, shade);
 
   if (o.untraversable) {
-    const TerrainLayers layers = analyzeTerrain(map, TerrainAnalysisParams{});
+    TerrainAnalysisParams analysis;
+    analysis.footprint_radius_m = scenario.robot.footprint_radius_m;
+    const TerrainLayers layers = analyzeTerrain(map, analysis);
     viz::drawUntraversable(figure, layers.traversable);
   }
   for (std::size_t i = 0; i < paths.size(); ++i) {

@@ -20,8 +20,10 @@
 #include "terranav/core/error.hpp"
 #include "terranav/core/text_hash.hpp"
 #include "terranav/costs/terrain_cost_model.hpp"
+#include "terranav/costs/terrain_model.hpp"
 #include "terranav/costs/trajectory_cost.hpp"
-#include "terranav/terrain/scenario.hpp"
+#include "terranav/planners/local/controller_preset.hpp"
+#include "terranav/navigation/scenario.hpp"
 #include "terranav/terrain/terrain_analysis.hpp"
 #include "terranav/viz/map_figure.hpp"
 
@@ -36,12 +38,14 @@ struct MapSpec {
   const char* id;
   const char* label;
   int authors_index;     ///< 1..3 for the authors' maps, 0 for procedural ones
-  const char* scenario;  ///< procedural scenario file under scenarios/
+  const char* scenario;  ///< scenario file under scenarios/
 };
 
 const MapSpec kMaps[] = {
-    {"authors_1", "authors' map 1 (cone)", 1, ""}, {"authors_2", "authors' map 2 (ramp)", 2, ""},
-    {"authors_3", "authors' map 3 (pits)", 3, ""}, {"cone", "procedural cone", 0, "cone.yaml"},
+    {"authors_1", "authors' map 1 (cone)", 1, "authors_map_1.yaml"},
+    {"authors_2", "authors' map 2 (ramp)", 2, "authors_map_2.yaml"},
+    {"authors_3", "authors' map 3 (pits)", 3, "authors_map_3.yaml"},
+    {"cone", "procedural cone", 0, "cone.yaml"},
     {"ramp", "procedural ramp", 0, "ramp.yaml"},   {"pits", "procedural pits", 0, "pits.yaml"}};
 
 /// A method: controller preset, the authors' results-file tag and the figure colour.
@@ -171,17 +175,17 @@ struct MapContext {
   const MapSpec* spec = nullptr;
   ElevationMap map;
   std::vector<NavTask> tasks;
-  std::unique_ptr<TerrainLayers> safety_layers;
-  std::unique_ptr<PoseValidity> validity;
+  RobotParams robot;                     ///< the scenario's robot
+  std::unique_ptr<TerrainModel> safety;  ///< the robot with the paper's analysis and limits
 };
 
-/// A (map, method) pair: the preset's terrain layers and cost model.
+/// A (map, method) pair: the preset applied to the map's robot, its terrain and cost model.
 struct PairContext {
   const MapContext* map = nullptr;
   const MethodSpec* method = nullptr;
   ControllerPreset preset;
-  std::unique_ptr<TerrainLayers> layers;
-  std::unique_ptr<TerrainCostModel> terrain;
+  ControllerSetup setup;
+  std::unique_ptr<TerrainModel> terrain;
   std::unique_ptr<TrajectoryCost> cost;
 };
 
@@ -256,7 +260,7 @@ void writeFigure(const MapContext& mc, const std::vector<const TaskRecord*>& rec
   spec.colour_bar_label = "elevation [m]";
   spec.width_px = 1000;
   viz::Figure figure = viz::elevationFigure(mc.map, spec);
-  figure.drawMask(mc.safety_layers->traversable, 0, viz::Rgba{0.35, 0.0, 0.45, 0.35});
+  figure.drawMask(mc.safety->layers().traversable, 0, viz::Rgba{0.35, 0.0, 0.45, 0.35});
   figure.addLegendEntry("untraversable (Sock)", viz::Rgba{0.35, 0.0, 0.45, 0.35});
   for (const std::string& id : methods) {
     const MethodSpec& m = findMethod(id);
@@ -362,25 +366,23 @@ Table1Summary runTable1(const Table1Options& options, std::ostream& progress) {
   for (const std::string& id : map_ids) {
     auto mc = std::make_unique<MapContext>();
     mc->spec = &findMap(id);
-    if (mc->spec->authors_index > 0) {
+    if (mc->spec->authors_index > 0)
       TERRANAV_REQUIRE(have_authors, "bench table1", "--authors-data",
                        "map " + id + " needs the authors' folder (with data/map_1.xml)",
                        options.authors_data_dir);
-      const std::string n = std::to_string(mc->spec->authors_index);
-      mc->map = loadAuthorsXmlMap(options.authors_data_dir + "/data/map_" + n + ".xml");
-      mc->tasks = loadAuthorsTasks(options.authors_data_dir + "/data/tasks_map_" + n + ".xml");
-    } else {
-      ScenarioContext context;
-      context.authors_data_dir = options.authors_data_dir;
-      Scenario s = loadScenario(scenarios + "/" + mc->spec->scenario, context);
-      mc->map = std::move(s.map);
-      mc->tasks = std::move(s.tasks);
-    }
+    ScenarioContext context;
+    context.authors_data_dir = options.authors_data_dir;
+    Scenario s = loadScenario(scenarios + "/" + mc->spec->scenario, context);
+    mc->map = std::move(s.map);
+    mc->tasks = std::move(s.tasks);
+    mc->robot = s.robot;
     if (options.tasks > 0 && static_cast<int>(mc->tasks.size()) > options.tasks)
       mc->tasks.resize(static_cast<std::size_t>(options.tasks));
-    // Safety is judged by one fixed predicate (the paper's limits), whatever the method.
-    mc->safety_layers = std::make_unique<TerrainLayers>(analyzeTerrain(mc->map, {}));
-    mc->validity = std::make_unique<PoseValidity>(mc->map, *mc->safety_layers, RobotParams{});
+    // Safety is judged by one fixed predicate (the robot's limits, the paper's analysis),
+    // whatever the method.
+    TerrainSetup safety;
+    safety.robot = mc->robot;
+    mc->safety = std::make_unique<TerrainModel>(mc->map, safety);
     maps.push_back(std::move(mc));
   }
   std::vector<std::unique_ptr<PairContext>> pairs;
@@ -390,9 +392,9 @@ Table1Summary runTable1(const Table1Options& options, std::ostream& progress) {
       pc->map = mc.get();
       pc->method = &findMethod(id);
       pc->preset = loadControllerPreset(scenarios + "/controllers/" + pc->method->preset);
-      pc->layers = std::make_unique<TerrainLayers>(analyzeTerrain(mc->map, pc->preset.terrain));
-      pc->terrain = std::make_unique<TerrainCostModel>(mc->map, *pc->layers, pc->preset.costs);
-      pc->cost = std::make_unique<TrajectoryCost>(*pc->terrain);
+      pc->setup = resolveController(pc->preset, mc->robot);
+      pc->terrain = std::make_unique<TerrainModel>(mc->map, pc->setup.terrain);
+      pc->cost = std::make_unique<TrajectoryCost>(pc->terrain->costModel());
       pairs.push_back(std::move(pc));
     }
   }
@@ -400,7 +402,7 @@ Table1Summary runTable1(const Table1Options& options, std::ostream& progress) {
   // A finished task is reused only for the same preset, protocol, seed and map size.
   const auto fingerprint = [&](const PairContext& pc) {
     std::ostringstream key;
-    key << std::setprecision(17) << toYaml(pc.preset) << options.seed << ' ' << options.follow.dt
+    key << std::setprecision(17) << toYaml(pc.preset, pc.setup) << options.seed << ' ' << options.follow.dt
         << ' ' << options.follow.max_steps << ' ' << options.follow.goal_tolerance_m << ' '
         << options.follow.stuck_window_steps << ' ' << options.follow.stuck_min_progress_m << ' '
         << options.follow.blocked_steps_to_abort << ' ' << pc.map->map.geometry().size_x << ' '
@@ -454,13 +456,13 @@ Table1Summary runTable1(const Table1Options& options, std::ostream& progress) {
       const Job& job = jobs[pending[n]];
       TaskRecord r;
       try {
-        MppiParams params = job.pair->preset.mppi;
+        MppiParams params = job.pair->setup.mppi;
         params.seed = deriveSeed(
             options.seed, hashText(std::string(job.pair->map->spec->id) + "/" +
                                    job.pair->method->id + "/" + std::to_string(job.task->id)));
         MppiController controller(*job.pair->cost, params);
         const FollowResult f =
-            followTask(controller, *job.pair->map->validity, *job.task, options.follow);
+            followTask(controller, job.pair->map->safety->validity(), *job.task, options.follow);
         r.map = job.pair->map->spec->id;
         r.method = job.pair->method->id;
         r.task = job.task->id;
@@ -509,7 +511,7 @@ Table1Summary runTable1(const Table1Options& options, std::ostream& progress) {
     if (pc->map == maps.front().get())
       writeFileAtomically(options.output_dir + "/config/" + pc->method->id + ".yaml",
                           "# resolved from scenarios/controllers/" +
-                              std::string(pc->method->preset) + "\n" + toYaml(pc->preset));
+                              std::string(pc->method->preset) + "\n" + toYaml(pc->preset, pc->setup));
 
   // The table.
   std::ostringstream md;

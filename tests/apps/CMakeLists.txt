@@ -26,6 +26,7 @@ set(_cases
   error_bad_path_csv
   plan
   plan_params
+  robot_radius
   map
   fuse
   bench_ompl

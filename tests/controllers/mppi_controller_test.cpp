@@ -131,29 +131,9 @@ TEST(MppiController, InvalidParametersGiveClearErrors) {
   expectError(p, "v_max_mps");
   EXPECT_THROW(readMppiParams(ConfigNode::parse("batch_size: 0\n", "preset.yaml")), InputError);
   EXPECT_THROW(readMppiParams(ConfigNode::parse("temprature: 1\n", "preset.yaml")), InputError);
-  EXPECT_EQ(readMppiParams(ConfigNode::parse("batch_size: 64\nvx_max: 0.4\n", "p.yaml")).batch_size,
-            64);
-}
-
-TEST(MppiController, AuthorsPresetsLoadAsTranslated) {
-  const std::string dir = std::string(TERRANAV_SOURCE_DIR) + "/scenarios/controllers/";
-  const ControllerPreset sr = loadControllerPreset(dir + "authors_sr.yaml");
-  const ControllerPreset st = loadControllerPreset(dir + "authors_st.yaml");
-  EXPECT_EQ(sr.mppi.batch_size, 200);
-  EXPECT_EQ(sr.mppi.time_steps, 50);
-  EXPECT_EQ(sr.mppi.iteration_count, 3);
-  EXPECT_DOUBLE_EQ(sr.mppi.temperature, 0.25);
-  EXPECT_DOUBLE_EQ(sr.mppi.wz_std, 0.5);
-  EXPECT_DOUBLE_EQ(sr.mppi.limits.w_acc_max, 2.0);
-  EXPECT_DOUBLE_EQ(sr.costs.roughness.weight, 1000.0);
-  EXPECT_DOUBLE_EQ(sr.costs.goal.weight, 30.0);
-  EXPECT_DOUBLE_EQ(st.costs.slope_traversability.weight, 20.0);
-  EXPECT_EQ(sr.costs.method, TerrainMethod::kSlopeRoughness);
-  EXPECT_EQ(st.costs.method, TerrainMethod::kSlopeTraversability);
-  EXPECT_DOUBLE_EQ(st.terrain.sock_delta_m, 0.15);
-  // The resolved text reads back to the same preset.
-  const std::string text = toYaml(sr);
-  EXPECT_NE(text.find("roughness: {enabled: true, cost_weight: 1000"), std::string::npos) << text;
+  EXPECT_EQ(readMppiParams(ConfigNode::parse("batch_size: 64\n", "p.yaml")).batch_size, 64);
+  // The velocity limits are the robot's, not controller keys.
+  EXPECT_THROW(readMppiParams(ConfigNode::parse("vx_max: 0.4\n", "p.yaml")), InputError);
 }
 
 }  // namespace

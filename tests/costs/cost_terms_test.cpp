@@ -81,12 +81,11 @@ TEST(CostTerms, BatchAndPerTrajectoryEvaluationAgree) {
   for (const CostParams& params : {srParams(Aggregation::kSum), srParams(Aggregation::kMax),
                                    stParams(Aggregation::kSum), stParams(Aggregation::kMax)}) {
     CostParams p = params;
-    p.control_effort.enabled = true;
+    p.term("control_effort").enabled = true;
     const TerrainCostModel model(f.map, f.layers, p);
     const TrajectoryCost cost(model);
     const RolloutBatch batch = randomBatch(64, 30, 7);
-    CostScratch scratch;
-    scratch.resize(64);
+    CostScratch scratch = cost.makeScratch(64);
     Eigen::ArrayXf total;
     cost.evaluate(batch, context, scratch, total);
     int collisions = 0;
@@ -121,14 +120,14 @@ TEST(CostTerms, SumAndMaxAggregationOfSlope) {
   CostContext context{&reference, {0.325, 1.0, 0.0}, 0.1};
   for (Aggregation a : {Aggregation::kSum, Aggregation::kMax}) {
     CostParams p = srParams(a);
-    p.slope.power = 2.0;
+    p.term("slope").power = 2.0;
     const TerrainCostModel model(f.map, f.layers, p);
     const TrajectoryCostBreakdown b = TrajectoryCost(model).evaluate(states, controls, context);
     const double s = a == Aggregation::kSum ? 0.02 + 0.03 + 0.04 + 0.05 + 0.06 : 0.06;
-    EXPECT_NEAR(b.slope, 10.0 * s * s, 1e-5);  // alpha S^beta with S summed or maximised
-    EXPECT_NEAR(b.roughness, 1000.0 * (a == Aggregation::kSum ? 0.005 : 0.001), 1e-4);
-    EXPECT_NEAR(b.reference, 0.0, 1e-6);
-    EXPECT_NEAR(b.goal, 0.0, 1e-5);
+    EXPECT_NEAR(b.term("slope"), 10.0 * s * s, 1e-5);  // alpha S^beta with S summed or maximised
+    EXPECT_NEAR(b.term("roughness"), 1000.0 * (a == Aggregation::kSum ? 0.005 : 0.001), 1e-4);
+    EXPECT_NEAR(b.term("reference"), 0.0, 1e-6);
+    EXPECT_NEAR(b.term("goal"), 0.0, 1e-5);
     EXPECT_FALSE(b.collision);
   }
 }
@@ -152,10 +151,10 @@ TEST(CostTerms, CriticalValuesAndClearanceMakeCollisions) {
   // Clearance |ix - 30| * 0.05 against the footprint radius 0.3 (inflation radius 0.75).
   EXPECT_TRUE(st.stateAt(25 * 0.05 + 0.01, 1.0).collision);   // 0.25 m
   EXPECT_FALSE(st.stateAt(24 * 0.05 + 0.01, 1.0).collision);  // 0.30 m
-  EXPECT_FLOAT_EQ(st.stateAt(24 * 0.05 + 0.01, 1.0).st_value, 1.0f);
-  EXPECT_FLOAT_EQ(st.stateAt(15 * 0.05 + 0.01, 1.0).st_value, 0.0f);  // 0.75 m
+  EXPECT_FLOAT_EQ(st.termValue("slope_traversability", 24 * 0.05 + 0.01, 1.0), 1.0f);
+  EXPECT_FLOAT_EQ(st.termValue("slope_traversability", 15 * 0.05 + 0.01, 1.0), 0.0f);  // 0.75 m
   const float d = 0.5f;                                               // ix = 20
-  EXPECT_NEAR(st.stateAt(20 * 0.05 + 0.01, 1.0).st_value,
+  EXPECT_NEAR(st.termValue("slope_traversability", 20 * 0.05 + 0.01, 1.0),
               (0.3f / d - 0.3f / 0.75f) / (1.0f - 0.3f / 0.75f), 1e-6);
   EXPECT_NEAR(st.stateCost(20 * 0.05 + 0.01, 1.0).cost,
               20.0 * (0.3 / d - 0.3 / 0.75) / (1.0 - 0.3 / 0.75), 1e-4);
@@ -202,9 +201,9 @@ TEST(CostTerms, ReferenceModeAgreesWithPrecomputedLayers) {
         if (method == TerrainMethod::kSlopeRoughness) {
           // Stated tolerance: 1e-3 rad of slope, 1e-4 m of roughness (float layers, nearest
           // cell centre versus exact position on a plane).
-          EXPECT_NEAR(a.slope_rad, expected, 1e-3);
-          EXPECT_NEAR(b.slope_rad, expected, 1e-3);
-          EXPECT_NEAR(a.roughness_m, b.roughness_m, 1e-4);
+          EXPECT_NEAR(a.inputs.slope_rad, expected, 1e-3);
+          EXPECT_NEAR(b.inputs.slope_rad, expected, 1e-3);
+          EXPECT_NEAR(a.inputs.roughness_m, b.inputs.roughness_m, 1e-4);
         }
         EXPECT_EQ(a.collision, b.collision);
       }
@@ -225,16 +224,20 @@ TEST(CostTerms, InvalidParametersAreRejectedWithTheKey) {
     EXPECT_NE(std::string(e.what()).find("goal.cost_weight"), std::string::npos) << e.what();
   }
   EXPECT_THROW(read("aggregation: mean\n"), InputError);
-  EXPECT_THROW(read("slope_crit: .nan\n"), InputError);
+  EXPECT_THROW(read("goal_angle: {threshold: .nan}\n"), InputError);
+  EXPECT_THROW(read("slope_crit: 0.2\n"), InputError);  // a robot value, not a cost key
   try {
     read("sloep: {cost_weight: 1}\n");
     FAIL() << "unknown key accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("sloep"), std::string::npos) << e.what();
   }
+  // The inflation radius must lie beyond the robot's footprint radius (0.3 m).
   CostParams p;
-  p.inflation_radius_m = 0.2;  // not beyond the footprint
-  EXPECT_THROW(p.validate(), InputError);
+  p.method = TerrainMethod::kSlopeTraversability;
+  p.term("slope_traversability").values[0] = 0.2;
+  const Fixture f;
+  EXPECT_THROW(TerrainCostModel(f.map, f.layers, p), InputError);
 }
 
 }  // namespace

@@ -9,7 +9,9 @@
 #include "terranav/core/error.hpp"
 #include "terranav/costs/terrain_cost_model.hpp"
 #include "terranav/costs/trajectory_cost.hpp"
+#include "terranav/costs/terrain_model.hpp"
 #include "terranav/navigation/path_follower.hpp"
+#include "terranav/planners/local/controller_preset.hpp"
 #include "terranav/terrain/terrain_analysis.hpp"
 #include "terranav/terrain/terrain_builder.hpp"
 
@@ -50,25 +52,21 @@ ElevationMap pitMap() {
   return map;
 }
 
+/// A map with a preset applied to the default robot (the paper's 0.3 m disk).
 struct World {
-  ElevationMap map;
-  TerrainLayers layers;
-  ControllerPreset p;
-  std::unique_ptr<TerrainCostModel> terrain;
+  ControllerSetup setup;
+  std::unique_ptr<TerrainModel> model;
   std::unique_ptr<TrajectoryCost> cost;
-  std::unique_ptr<PoseValidity> validity;
   World(ElevationMap m, const std::string& preset_name)
-      : map(std::move(m)), p(preset(preset_name)) {
-    layers = analyzeTerrain(map, p.terrain);
-    terrain = std::make_unique<TerrainCostModel>(map, layers, p.costs);
-    cost = std::make_unique<TrajectoryCost>(*terrain);
-    validity = std::make_unique<PoseValidity>(map, layers, RobotParams{});
+      : setup(resolveController(preset(preset_name), RobotParams{})) {
+    model = std::make_unique<TerrainModel>(std::move(m), setup.terrain);
+    cost = std::make_unique<TrajectoryCost>(model->costModel());
   }
   FollowResult run(const NavTask& task, std::uint64_t seed = 3) const {
-    MppiParams params = p.mppi;
+    MppiParams params = setup.mppi;
     params.seed = seed;
     MppiController c(*cost, params);
-    return followTask(c, *validity, task);
+    return followTask(c, model->validity(), task);
   }
 };
 
@@ -94,7 +92,7 @@ TEST(PathFollower, ConeIsDrivenAroundNeverOver) {
     const FollowResult r = w.run({1, {4.5, 0.0, M_PI}, {-4.5, -0.5, M_PI}});
     EXPECT_EQ(r.status, FollowStatus::kReached) << name;
     double highest = 0.0;
-    for (const Pose2& p : r.trajectory) highest = std::max(highest, *w.map.heightAt(p.position()));
+    for (const Pose2& p : r.trajectory) highest = std::max(highest, *w.model->map().heightAt(p.position()));
     EXPECT_LT(highest, 0.05) << name;  // the flank starts at r = 3.5 m
     // Around, not through: the detour is longer than the 9 m straight line.
     EXPECT_GT(r.path_length_m, 10.0) << name;

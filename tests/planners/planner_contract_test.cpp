@@ -43,7 +43,7 @@ std::unique_ptr<TerrainPlanningContext> makeContext(bool wall, bool unknown_patc
   if (unknown_patch)  // unknown block in the middle of the direct line
     for (int iy = 30; iy < 50; ++iy)
       for (int ix = 30; ix < 50; ++ix) map.at(ix, iy) = NAN;
-  return std::make_unique<TerrainPlanningContext>(std::move(map), PlanningSetup{});
+  return std::make_unique<TerrainPlanningContext>(std::move(map), TerrainSetup{});
 }
 
 // Independent dense re-check: every point every 1/10 cell lies in a known cell whose
@@ -203,7 +203,7 @@ TEST(TerrainTrrt, SolvesTheAuthorsMap2) {
   const std::string dir = authorsDataDir();
   if (dir.empty())
     GTEST_SKIP() << "TERRANAV_AUTHORS_DATA is not set (the authors' maps are absent)";
-  const TerrainPlanningContext ctx(loadAuthorsXmlMap(dir + "/data/map_2.xml"), PlanningSetup{});
+  const TerrainPlanningContext ctx(loadAuthorsXmlMap(dir + "/data/map_2.xml"), TerrainSetup{});
   const std::vector<NavTask> tasks = loadAuthorsTasks(dir + "/data/tasks_map_2.xml");
   int tried = 0, solved = 0;
   for (size_t i = 0; i < tasks.size() && tried < 5; i += 17) {

@@ -27,7 +27,7 @@ class PlannerParams : public ::testing::Test {
     g.size_x = 40;
     g.size_y = 40;
     ctx_ = std::make_unique<TerrainPlanningContext>(
-        ElevationMap(g, Eigen::MatrixXf::Zero(g.size_x, g.size_y)), PlanningSetup{});
+        ElevationMap(g, Eigen::MatrixXf::Zero(g.size_x, g.size_y)), TerrainSetup{});
     si_ = makeSpaceInformation(*ctx_);
   }
 

@@ -1,14 +1,22 @@
 #pragma once
-// Parameters of every cost term (paper, "Path Following"): S(pi) = sum_i alpha_i S_i(pi)^beta_i,
-// each term with `enabled`, `weight` (alpha) and `power` (beta). One struct, one strict YAML
-// reader (readCostParams), one validate().
+// Parameters of the trajectory cost S(pi) = sum_i alpha_i S_i(pi)^beta_i (paper, "Path
+// Following"): the model-level options, the robot values the terms read, and one TermSettings
+// per registered term (costs/terms/), each with `enabled`, `weight` (alpha), `power` (beta) and
+// its own parameters. One strict YAML reader (readCostParams) and one writer (writeCostParams),
+// both driven by the term registry, so a term's key is spelled once, in its own file.
 
 #include <cmath>
+#include <iosfwd>
 #include <string>
+#include <vector>
+
+#include "terranav/core/param_range.hpp"
 
 namespace terranav {
 
 class ConfigNode;
+class CostTermRegistry;
+struct TermRegistration;
 
 /// How per-state terrain values are combined along a trajectory.
 enum class Aggregation {
@@ -22,10 +30,11 @@ enum class TerrainEvaluation {
   kReference,    ///< the paper's literal per-point plane fit and nearest-cell search
 };
 
-/// Which terrain cost function is active (the paper's two proposals, or none).
+/// Which of the paper's terrain cost functions is active; terms registered with a method are
+/// active only under it.
 enum class TerrainMethod { kNone, kSlopeTraversability, kSlopeRoughness };
 
-/// One term of S(pi): alpha * S_i^beta when enabled.
+/// alpha * S^beta when enabled.
 struct CostTerm {
   bool enabled = true;
   double weight = 1.0;  ///< alpha_i
@@ -38,62 +47,61 @@ struct CostTerm {
   }
 };
 
-/// Every cost term with its parameters. Defaults: the authors' Slope-Roughness parameter set
-/// (authors-experiments/data/config_slp_rgh.xml).
+/// One registered term's settings.
+struct TermSettings : CostTerm {
+  const TermRegistration* spec = nullptr;
+  std::vector<double> values;  ///< the term's own parameters, in spec->params order
+  std::string source = "costs";  ///< where the settings were read, for messages
+  /// A parameter by key; throws InputError for an unknown key.
+  double param(const char* key) const;
+};
+
+/// Model-level options and every term's settings. Defaults: the authors' Slope-Roughness
+/// parameter set (authors-experiments/data/config_slp_rgh.xml).
 struct CostParams {
-  /// Distance of each state to the reference path, averaged over the rollout.
-  CostTerm reference{true, 2.0, 1.0};
-  /// Distance of the rollout's last state to the goal.
-  CostTerm goal{true, 30.0, 1.0};
-  /// |yaw - goal yaw| of the last state, only when that state is within goal_angle_threshold_m.
-  CostTerm goal_angle{true, 1.0, 1.0};
-  double goal_angle_threshold_m = 0.2;
-  /// Backward motion distance: sum of max(0, -v) dt.
-  CostTerm backward{true, 50.0, 1.0};
-  /// Control effort: mean of (v / v_scale)^2 + (w / w_scale)^2 over the rollout.
-  CostTerm control_effort{false, 1.0, 1.0};
-  double effort_v_scale_mps = 0.5;
-  double effort_w_scale_radps = 1.3;
+  /// Default settings of every term of `registry`.
+  explicit CostParams(const CostTermRegistry& registry);
+  CostParams();  ///< the built-in registry
 
-  /// Active terrain cost function.
   TerrainMethod method = TerrainMethod::kSlopeRoughness;
-  /// Slope-Traversability: per state (r/d - r/R) / (1 - r/R) for r <= d < R (inversely
-  /// proportional to the distance d to the nearest untraversable cell), 0 beyond R; d < r is a
-  /// collision (r = footprint radius, R = inflation radius).
-  CostTerm slope_traversability{true, 20.0, 1.0};
-  double inflation_radius_m = 0.75;
-  /// Slope-Roughness: slope (rad) and roughness (m) of the footprint plane fit per state; a
-  /// state over either critical value is a collision.
-  CostTerm slope{true, 10.0, 1.0};
-  CostTerm roughness{true, 1000.0, 1.0};
-  double slope_crit_rad = 0.2;
-  double roughness_crit_m = 0.01;
-  /// Slope-Roughness only: also count a state whose clearance to the nearest untraversable
-  /// cell is below the footprint radius as a collision (the plane fit alone averages a steep
-  /// edge at the rim of the disk away).
-  bool require_clearance = false;
-
-  double footprint_radius_m = 0.3;
   Aggregation aggregation = Aggregation::kMax;
   TerrainEvaluation evaluation = TerrainEvaluation::kPrecomputed;
   /// Added once to a trajectory with at least one collision state (unknown or off-map cells
   /// count as collisions).
   double collision_cost = 1.0e6;
+  /// Slope-Roughness only: also count a state whose clearance to the nearest untraversable
+  /// cell is below the footprint radius as a collision (the plane fit alone averages a steep
+  /// edge at the rim of the disk away).
+  bool require_clearance = false;
+
+  /// Robot values (RobotParams: footprint_radius_m, max_slope_rad, max_roughness_m); set from
+  /// the robot by the terrain setup, never read from a cost file.
+  double footprint_radius_m = 0.3;
+  double slope_crit_rad = 0.2;
+  double roughness_crit_m = 0.01;
+
+  /// One entry per registered term, in registry order.
+  std::vector<TermSettings> terms;
+
+  /// A term by name; throws InputError listing the names for an unknown one.
+  TermSettings& term(const std::string& name);
+  const TermSettings& term(const std::string& name) const;
+  /// True when the term takes part: enabled, and general or of the active method.
+  bool isActive(const TermSettings& term) const;
 
   /// Throws InputError naming source and key for impossible values.
   void validate(const std::string& source = "costs") const;
 };
 
-/// Reads a `costs:` mapping strictly (unknown keys are errors listing the valid ones). Keys:
-/// aggregation (sum|max), evaluation (precomputed|reference), method (none|slope_traversability|
-/// slope_roughness), footprint_radius, collision_cost, inflation_radius, slope_crit,
-/// roughness_crit, require_clearance, goal_angle_threshold, effort_v_scale, effort_w_scale, and
-/// one mapping
-/// {enabled, cost_weight, cost_power} per term: reference, goal, goal_angle, backward,
-/// control_effort, slope_traversability, slope, roughness. Missing keys keep `defaults`.
-CostParams readCostParams(const ConfigNode& node, const CostParams& defaults = {});
+/// Reads a `costs:` mapping strictly (unknown keys are errors listing the valid ones): method
+/// (none|slope_traversability|slope_roughness), aggregation (sum|max), evaluation
+/// (precomputed|reference), collision_cost, require_clearance, and per term a mapping
+/// {enabled, cost_weight, cost_power, <its parameters>}. Missing keys keep `defaults`.
+CostParams readCostParams(const ConfigNode& node, const CostParams& defaults = CostParams());
+/// The `costs:` mapping in the layout readCostParams reads, each line prefixed by `indent`.
+void writeCostParams(const CostParams& params, std::ostream& out, const std::string& indent);
 
-/// Name used in YAML and tables for an aggregation / method.
+/// Name used in YAML and tables for an aggregation / method / evaluation.
 const char* toString(Aggregation aggregation);
 const char* toString(TerrainMethod method);
 const char* toString(TerrainEvaluation evaluation);

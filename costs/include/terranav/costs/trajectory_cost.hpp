@@ -1,8 +1,10 @@
 #pragma once
 // Trajectory cost S(pi) = sum_i alpha_i S_i(pi)^beta_i (paper, "Path Following") over a whole
-// rollout batch (MPPI critics) or over one trajectory. The two evaluations share the per-state
-// kernels (term_kernels.hpp) and the terrain model's lookup, so they agree to float rounding.
+// rollout batch (MPPI critics) or over one trajectory. Both run the same term kernels
+// (cost_term.hpp) on the same terrain rows, the single trajectory as a batch of one, so they
+// agree exactly.
 
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -20,29 +22,37 @@ struct CostContext {
   double dt = 0.1;  ///< step of the trajectory, s
 };
 
-/// Every term's value for one trajectory (after alpha * S^beta), plus the total.
+/// Every active term's value for one trajectory (after alpha * S^beta), plus the total.
 struct TrajectoryCostBreakdown {
-  double reference = 0.0, goal = 0.0, goal_angle = 0.0, backward = 0.0, control_effort = 0.0;
-  double slope_traversability = 0.0, slope = 0.0, roughness = 0.0;
+  std::vector<std::string> names;  ///< active terms, in evaluation order
+  std::vector<double> values;      ///< alpha S^beta per term
   bool collision = false;
   int first_collision_step = -1;
   double total = 0.0;
+  /// A term's value by name (0 when the term is not active).
+  double term(const std::string& name) const;
 };
 
 /// Preallocated per-sample accumulators of the batch evaluation (caller-owned scratch).
 struct CostScratch {
-  Eigen::ArrayXf reference, backward, effort, st, slope, roughness, collision;
+  Eigen::ArrayXXf accumulators;  ///< samples x active terms
+  Eigen::ArrayXf collision;      ///< 1 where a sample met a collision state
+  std::vector<const float*> rows;
+  std::vector<float> reference_rows;  ///< literal rows of the reference evaluation mode
   Eigen::ArrayXf segment_ax, segment_ay, segment_dx, segment_dy, segment_inv_len2;
-  /// Allocates for `samples` and up to `max_segments` reference segments.
-  void resize(int samples, int max_segments = 64);
+  /// Allocates for `samples`, `terms` active terms, rows of `stride` floats and up to
+  /// `max_segments` reference segments.
+  void resize(int samples, int terms, int stride, int max_segments = 64);
 };
 
-/// Scores trajectories with the terrain model's parameters (immutable, shareable).
+/// Scores trajectories with the terrain model's terms (immutable, shareable).
 class TrajectoryCost {
  public:
   explicit TrajectoryCost(const TerrainCostModel& terrain) : terrain_(terrain) {}
   const TerrainCostModel& terrain() const { return terrain_; }
   const CostParams& params() const { return terrain_.params(); }
+  /// A scratch sized for `samples` (allocates; call once per user).
+  CostScratch makeScratch(int samples) const;
 
   /// Batch evaluation: total cost per sample into `total` (size = samples) and 1/0 collision
   /// flags into scratch.collision. No allocation when scratch is sized and the reference has at
@@ -55,6 +65,10 @@ class TrajectoryCost {
                                    const CostContext& context) const;
 
  private:
+  void accumulate(const RolloutBatch& batch, const CostContext& context, CostScratch& sc,
+                  std::vector<int>* first_collision) const;
+  double combine(const CostScratch& sc, int k, const TrajectoryEnd& end, double* values) const;
+
   const TerrainCostModel& terrain_;
 };
 

@@ -40,4 +40,11 @@ double pathLength(const Path& path);
 /// Yaw of a unit quaternion with only a z rotation (x = y = 0), as in the authors' task files.
 inline double yawFromQuaternion(double qz, double qw) { return 2.0 * std::atan2(qz, qw); }
 
+/// A navigation task: start and goal poses.
+struct NavTask {
+  int id = 0;
+  Pose2 start;
+  Pose2 goal;
+};
+
 }  // namespace terranav

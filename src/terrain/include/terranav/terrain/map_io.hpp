@@ -45,13 +45,6 @@ void savePngHeightmap(const ElevationMap& map, const std::string& path);
 /// Path of the YAML sidecar of a PNG heightmap: same folder and stem, extension .yaml.
 std::string pngSidecarPath(const std::string& png_path);
 
-/// A navigation task: start and goal poses.
-struct NavTask {
-  int id = 0;
-  Pose2 start;
-  Pose2 goal;
-};
-
 /// Reads the authors' task file (tasks_map_N.xml): <task id><start pos_x pos_y q_z q_w/><goal/>.
 /// Yaw comes from the quaternion (yaw-only: q_x = q_y = 0); q_x and q_y may be omitted.
 std::vector<NavTask> loadAuthorsTasks(const std::string& path);

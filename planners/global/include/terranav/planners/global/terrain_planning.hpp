@@ -1,6 +1,6 @@
 #pragma once
-// Everything a global planner needs on one map, built once: the terrain analysis layers, the
-// validity predicate, the cost model from costs/, and two cost grids over the same per-metre
+// Everything a global planner needs on one map, built once: the terrain model (costs/: map,
+// analysis layers, validity predicate, cost model) and two cost grids over the same per-metre
 // cost field (1 + the model's per-state terrain cost):
 //  - searchGrid: free = valid at every heading (grid A*/Theta*, whose robot turns in place);
 //  - evalGrid:   free = the heading-independent part of validity (OMPL states add the
@@ -11,25 +11,10 @@
 #include <memory>
 
 #include "terranav/core/pose.hpp"
-#include "terranav/costs/cost_params.hpp"
+#include "terranav/costs/terrain_model.hpp"
 #include "terranav/planners/global/cost_grid.hpp"
-#include "terranav/robot/pose_validity.hpp"
-#include "terranav/robot/robot_params.hpp"
-#include "terranav/terrain/elevation_map.hpp"
-#include "terranav/terrain/terrain_analysis.hpp"
 
 namespace terranav {
-
-class TerrainCostModel;
-
-/// Parameters of the planning model. The robot's footprint radius and slope/roughness limits
-/// are copied into the analysis and cost parameters, so the three agree.
-struct PlanningSetup {
-  TerrainAnalysisParams analysis;
-  RobotParams robot;
-  ValidityParams validity;
-  CostParams costs;
-};
 
 /// Metrics of one path, recomputed by the shared evaluator.
 struct PathMetrics {
@@ -44,17 +29,18 @@ struct PathMetrics {
 /// The planning model over one map (immutable after construction; const use is thread-safe).
 class TerrainPlanningContext {
  public:
-  /// Analyses the map and builds the model. Throws InputError for invalid parameters.
-  TerrainPlanningContext(ElevationMap map, const PlanningSetup& setup);
+  /// Builds the terrain model and the grids. Throws InputError for invalid parameters.
+  TerrainPlanningContext(ElevationMap map, const TerrainSetup& setup);
   ~TerrainPlanningContext();
   TerrainPlanningContext(const TerrainPlanningContext&) = delete;
   TerrainPlanningContext& operator=(const TerrainPlanningContext&) = delete;
 
-  const PlanningSetup& setup() const { return setup_; }
-  const ElevationMap& map() const { return *map_; }
-  const TerrainLayers& layers() const { return *layers_; }
-  const PoseValidity& validity() const { return *validity_; }
-  const TerrainCostModel& costModel() const { return *costs_; }
+  const TerrainModel& model() const { return model_; }
+  const TerrainSetup& setup() const { return model_.setup(); }
+  const ElevationMap& map() const { return model_.map(); }
+  const TerrainLayers& layers() const { return model_.layers(); }
+  const PoseValidity& validity() const { return model_.validity(); }
+  const TerrainCostModel& costModel() const { return model_.costModel(); }
   const CostGrid& searchGrid() const { return search_grid_; }
   const CostGrid& evalGrid() const { return eval_grid_; }
 
@@ -64,11 +50,7 @@ class TerrainPlanningContext {
   PathMetrics evaluate(const Path& path) const;
 
  private:
-  PlanningSetup setup_;
-  std::unique_ptr<ElevationMap> map_;
-  std::unique_ptr<TerrainLayers> layers_;
-  std::unique_ptr<PoseValidity> validity_;
-  std::unique_ptr<TerrainCostModel> costs_;
+  TerrainModel model_;
   CostGrid search_grid_, eval_grid_;
 };
 

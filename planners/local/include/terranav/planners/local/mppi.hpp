@@ -8,6 +8,7 @@
 // samples x steps Eigen arrays allocated once; a control step allocates nothing.
 
 #include <cstdint>
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,10 +17,8 @@
 
 #include "terranav/core/pose.hpp"
 #include "terranav/core/random.hpp"
-#include "terranav/costs/cost_params.hpp"
 #include "terranav/costs/trajectory_cost.hpp"
 #include "terranav/robot/diff_drive.hpp"
-#include "terranav/terrain/terrain_analysis.hpp"
 
 namespace terranav {
 
@@ -34,7 +33,7 @@ struct MppiParams {
   double temperature = 0.25;  ///< softmax temperature lambda
   double vx_std = 0.1;        ///< noise std of v, m/s
   double wz_std = 0.5;        ///< noise std of w, rad/s
-  DiffDriveLimits limits;     ///< vx_min, vx_max, wz_max, ax_max, az_max
+  DiffDriveLimits limits;     ///< the robot's velocity and acceleration limits
   bool warm_start = true;     ///< shift the previous optimal sequence by one step
   /// On a cold start, replace the first samples of the first iteration by constant-control
   /// sequences (v in {v_max, v_max / 2}, w in {0, +-0.1, +-0.3, +-0.6, +-1} w_max).
@@ -52,23 +51,11 @@ struct MppiParams {
   void validate(const std::string& source = "mppi") const;
 };
 
-/// Reads an `mppi:` mapping strictly; missing keys keep `defaults`.
+/// Reads an `mppi:` mapping strictly; missing keys keep `defaults`. The limits are not keys:
+/// they are the robot's (RobotParams::driveLimits).
 MppiParams readMppiParams(const ConfigNode& node, const MppiParams& defaults = {});
-
-/// A controller preset file (scenarios/controllers/*.yaml): name, MPPI, costs, terrain analysis.
-struct ControllerPreset {
-  std::string name;
-  std::string description;
-  std::string source_file;
-  MppiParams mppi;
-  CostParams costs;
-  TerrainAnalysisParams terrain;
-};
-
-/// Loads a preset; keys name, description, mppi, costs, terrain. Throws InputError.
-ControllerPreset loadControllerPreset(const std::string& path);
-/// Text of a preset in the same YAML layout (the resolved configuration for results files).
-std::string toYaml(const ControllerPreset& preset);
+/// The `mppi:` mapping in the layout readMppiParams reads, each line prefixed by `indent`.
+void writeMppiParams(const MppiParams& params, std::ostream& out, const std::string& indent);
 
 /// Outcome of one control step.
 enum class MppiStatus {

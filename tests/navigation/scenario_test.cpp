@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "test_support.hpp"
+#include "../terrain/test_support.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -18,7 +18,7 @@
 
 #include "terranav/core/error.hpp"
 #include "terranav/terrain/map_io.hpp"
-#include "terranav/terrain/scenario.hpp"
+#include "terranav/navigation/scenario.hpp"
 #include "terranav/terrain/terrain_builder.hpp"
 
 namespace terranav {
@@ -189,7 +189,9 @@ TEST_F(ScenarioTest, SimWorldHasPlatformRampsAndATenSegmentRoute) {
     }
     EXPECT_NEAR(highest, bricks[k], 1e-6) << "segment " << 4 + k;
   }
-  EXPECT_EQ(s.robot, "sim_robot");
+  EXPECT_EQ(s.robot_name, "sim_robot");
+  EXPECT_EQ(s.robot.name, "sim_robot");
+  EXPECT_DOUBLE_EQ(s.robot.footprint_radius_m, 0.2);
 }
 
 TEST_F(ScenarioTest, PrimitivesFollowTheirClosedForms) {

@@ -2,7 +2,7 @@
 // seeded primitives, tasks from a list, the authors' task file, a route or a seeded generator.
 // The format is documented in scenarios/README.md.
 
-#include "terranav/terrain/scenario.hpp"
+#include "terranav/navigation/scenario.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -409,9 +409,10 @@ Scenario loadScenario(const std::string& path, const ScenarioContext& context) {
   s.map = buildTerrain(root.child("terrain"), base_dir, context, s.seed);
   if (root.has("tasks"))
     s.tasks = readTasks(root.child("tasks"), s.map, base_dir, context, s.seed, s.route);
-  root.read("robot", s.robot);
+  root.read("robot", s.robot_name);
   root.read("controller", s.controller);
-  s.robot_file = resolvePreset(root, "robot", "robots", s.robot, base_dir);
+  s.robot_file = resolvePreset(root, "robot", "robots", s.robot_name, base_dir);
+  if (!s.robot_file.empty()) s.robot = loadRobotParams(s.robot_file);
   s.controller_file = resolvePreset(root, "controller", "controllers", s.controller, base_dir);
   return s;
 }

@@ -1,7 +1,8 @@
 #pragma once
 // Scenario files (scenarios/*.yaml): a terrain (seeded primitives or a map file), tasks (explicit
 // start/goal poses, the authors' task file, or a seeded generator), and robot and controller
-// parameter sets by name. Parsing is strict: an unknown key is an error listing the valid keys.
+// parameter sets by name; the robot preset is loaded with the scenario (RobotParams). Parsing
+// is strict: an unknown key is an error listing the valid keys.
 // The file format, every primitive and every task source are described in scenarios/README.md.
 
 #include <cstdint>
@@ -9,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "terranav/robot/robot_params.hpp"
 #include "terranav/terrain/elevation_map.hpp"
 #include "terranav/terrain/map_io.hpp"
 
@@ -27,7 +29,8 @@ struct Scenario {
   std::string description;
   ElevationMap map;
   std::vector<NavTask> tasks;
-  std::string robot;       ///< robot preset name (empty = default)
+  std::string robot_name;  ///< robot preset name (empty = the built-in default robot)
+  RobotParams robot;       ///< the robot, read from robot_file (defaults when there is none)
   std::string controller;  ///< controller preset name (empty = default)
   std::uint64_t seed = 0;
   /// Waypoints when the tasks come from a `route:` (task i goes from route[i] to route[i + 1]);

@@ -1,0 +1,28 @@
+// Backward motion distance: sum of max(0, -v) dt.
+
+#include "terranav/costs/cost_term.hpp"
+#include "terranav/costs/term_kernels.hpp"
+
+namespace terranav {
+
+namespace {
+
+class BackwardTerm final : public CostTermModel {
+ public:
+  void accumulate(const StepView& s, float* acc) const override {
+    for (int k = 0; k < s.samples; ++k) acc[k] += kernels::backwardDistance(s.v[k], s.dt);
+  }
+  double finish(float acc, const TrajectoryEnd&) const override { return acc; }
+};
+
+}  // namespace
+
+TermRegistration backwardTerm() {
+  return {"backward", nullptr, {true, 50.0, 1.0}, {},
+          [](const TermSettings&, const TermContext&) -> std::unique_ptr<CostTermModel> {
+            return std::make_unique<BackwardTerm>();
+          },
+          "distance driven backwards (m)"};
+}
+
+}  // namespace terranav
