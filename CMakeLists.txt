@@ -27,7 +27,8 @@ include(TerranavTargets)
 
 add_subdirectory(src/core)
 add_subdirectory(src/terrain)
-foreach(_layer src/mapping src/robot costs planners src/sim src/viz src/navigation src/apps)
+foreach(_layer src/mapping src/robot costs planners src/sim src/viz src/navigation src/experiments
+               src/apps)
   if(EXISTS "${PROJECT_SOURCE_DIR}/${_layer}/CMakeLists.txt")
     add_subdirectory(${_layer})
   endif()

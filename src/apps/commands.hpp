@@ -2,6 +2,9 @@
 // Subcommands of the terranav program. Each lives in its own <name>_command.cpp and registers
 // itself on the main App through one function here (called from main.cpp).
 
+#include <string>
+#include <vector>
+
 #include <CLI/CLI.hpp>
 
 namespace terranav::apps {
@@ -12,16 +15,17 @@ void addRenderCommand(CLI::App& app);
 void addAnalyzeCommand(CLI::App& app);
 /// `terranav follow`: one task with the MPPI path follower, rendered.
 void addFollowCommand(CLI::App& app);
-/// `terranav bench table1`: the paper's Table 1 experiment.
-void addBenchTable1Command(CLI::App& app);
+/// `terranav bench table1`: the paper's Table 1 experiment; `command_line` (the program's
+/// arguments) goes into the provenance of its results.
+void addBenchTable1Command(CLI::App& app, const std::vector<std::string>& command_line);
 
 /// `terranav plan`: one global planning query (grid or OMPL planner), printed and rendered.
 void addPlanCommand(CLI::App& app);
 /// `terranav map`: elevation mapping from simulated depth scans, compared with the ground truth.
-void addMapCommand(CLI::App& app);
+void addMapCommand(CLI::App& app, const std::vector<std::string>& command_line);
 /// `terranav fuse`: an elevation map from point cloud files.
 void addFuseCommand(CLI::App& app);
 /// `terranav bench ompl`: OMPL benchmark of every registered planner on the authors' maps.
-void addBenchOmplCommand(CLI::App& app);
+void addBenchOmplCommand(CLI::App& app, const std::vector<std::string>& command_line);
 
 }  // namespace terranav::apps

@@ -1,20 +1,24 @@
 // terranav: command-line entry point. Subcommands register in commands.hpp.
 
+#include <string>
+#include <vector>
+
 #include <CLI/CLI.hpp>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
 
 int main(int argc, char** argv) {
+  const std::vector<std::string> command_line(argv, argv + argc);
   CLI::App app{"Navigation over uneven terrain on 2.5D elevation maps.", "terranav"};
   app.require_subcommand(1);
   terranav::apps::addRenderCommand(app);
   terranav::apps::addAnalyzeCommand(app);
   terranav::apps::addFollowCommand(app);
-  terranav::apps::addBenchTable1Command(app);
+  terranav::apps::addBenchTable1Command(app, command_line);
   terranav::apps::addPlanCommand(app);
-  terranav::apps::addMapCommand(app);
+  terranav::apps::addMapCommand(app, command_line);
   terranav::apps::addFuseCommand(app);
-  terranav::apps::addBenchOmplCommand(app);
+  terranav::apps::addBenchOmplCommand(app, command_line);
   return terranav::apps::runApp(app, argc, argv);
 }

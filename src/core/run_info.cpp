@@ -1,32 +1,22 @@
 #include "terranav/core/run_info.hpp"
 
-#include <cstdio>
 #include <fstream>
 #include <thread>
 
 #include <sys/utsname.h>
 
 namespace terranav {
-namespace {
+namespace generated {
+extern const char* const kBuildRevision;
+extern const char* const kBuildDiffHash;
+}  // namespace generated
 
-std::string firstLineOf(const std::string& shell_command) {
-  std::string out;
-  if (FILE* pipe = ::popen(shell_command.c_str(), "r")) {
-    char buffer[256];
-    if (std::fgets(buffer, sizeof buffer, pipe)) out = buffer;
-    ::pclose(pipe);
-  }
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  return out;
+std::string buildRevision() { return generated::kBuildRevision; }
+
+std::string buildId() {
+  const std::string diff = generated::kBuildDiffHash;
+  return buildRevision() + (diff.empty() ? "" : "+diff." + diff);
 }
-
-std::string shellQuote(const std::string& text) {
-  std::string quoted = "'";
-  for (char c : text) quoted += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
-
-}  // namespace
 
 std::string describeMachine() {
   std::string cpu = "unknown CPU";
@@ -43,21 +33,20 @@ std::string describeMachine() {
   return cpu + " x " + std::to_string(std::thread::hardware_concurrency()) + " cores, " + os;
 }
 
-RunInfo collectRunInfo(int argc, const char* const* argv, const std::string& source_dir,
-                       const std::string& build_flags) {
+RunInfo collectRunInfo(int argc, const char* const* argv, const std::string& build_flags) {
   RunInfo info;
   for (int i = 0; i < argc; ++i) info.command += (i ? " " : "") + std::string(argv[i]);
-  info.git_revision = firstLineOf("git -C " + shellQuote(source_dir) +
-                                  " describe --always --dirty --abbrev=12 2>/dev/null");
-  if (info.git_revision.empty()) info.git_revision = "unknown";
+  info.git_revision = buildId();
   info.machine = describeMachine();
   info.build_flags = build_flags;
   return info;
 }
 
 std::string RunInfo::markdown() const {
-  return "- command: `" + command + "`\n- git revision: `" + git_revision +
-         "`\n- machine: " + machine + "\n- build: " + build_flags + "\n";
+  std::string md = "- command: `" + command + "`\n- built from: `" + git_revision +
+                   "`\n- machine: " + machine + "\n- build: " + build_flags + "\n";
+  if (resumed >= 0) md += "- resumed: " + std::to_string(resumed) + " results from earlier runs\n";
+  return md;
 }
 
 }  // namespace terranav

@@ -1,25 +1,33 @@
 #pragma once
-// Provenance written next to every result: the command that made it, the git revision of the
-// source tree and the machine. No timestamps, so the same binary and inputs give the same files.
+// Provenance written next to every result: the full command line, the revision the binary was
+// built from, the machine and how many results were read back from an earlier run. No
+// timestamps, so the same binary and inputs give the same files.
 
 #include <string>
 
 namespace terranav {
 
+/// `git describe --always --dirty` of the source tree the binary was built from, or "unknown".
+std::string buildRevision();
+
+/// buildRevision(), plus "+diff.<hash of git diff HEAD>" when the tree was dirty: two binaries
+/// with the same id were built from the same sources.
+std::string buildId();
+
 /// What produced a result file.
 struct RunInfo {
-  std::string command;       ///< the command line, arguments joined by spaces
-  std::string git_revision;  ///< `git describe --always --dirty` of the source tree, or "unknown"
+  std::string command;       ///< the full command line, arguments joined by spaces
+  std::string git_revision;  ///< buildId() of the binary that ran
   std::string machine;       ///< CPU model, core count and OS, one line
   std::string build_flags;   ///< how the binary was compiled
+  int resumed = -1;          ///< results read back from an earlier run; < 0: not resumable
 
   /// Markdown lines "- command: `...`" etc., for the header of a results file.
   std::string markdown() const;
 };
 
-/// Collects the run information; `source_dir` is the repository to ask git about.
-RunInfo collectRunInfo(int argc, const char* const* argv, const std::string& source_dir,
-                       const std::string& build_flags);
+/// Collects the run information for the command line `argv`.
+RunInfo collectRunInfo(int argc, const char* const* argv, const std::string& build_flags);
 
 /// CPU model, core count and kernel, e.g. "Intel(R) Xeon(R) ... x 2 cores, Linux 6.1".
 std::string describeMachine();

@@ -13,7 +13,7 @@
 
 #include "terranav/core/atomic_file.hpp"
 #include "terranav/core/error.hpp"
-#include "terranav/navigation/table1.hpp"
+#include "terranav/experiments/table1.hpp"
 
 namespace terranav {
 namespace {

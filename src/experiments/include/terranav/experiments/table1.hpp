@@ -4,7 +4,9 @@
 // versions of those maps (scenarios/cone.yaml, ramp.yaml, pits.yaml), under the authors'
 // protocol (path_follower.hpp). Tasks run in parallel, one controller per task, seeded per task
 // (deriveSeed), so the trajectories do not depend on the thread count. Every finished task is
-// written atomically to <output>/.runs/, so an interrupted run resumes; the summary files
+// kept in the result store <output>/.runs/ (result_store.hpp: job key <map>_<method>_<task>,
+// fingerprint over the build, the map, task, scenario and preset files and the protocol), so an
+// interrupted run resumes; the summary files
 // (table1.md, tasks.csv, config/, one PNG per map) are rebuilt from all tasks at the end.
 
 #include <cstdint>
@@ -30,7 +32,7 @@ struct Table1Options {
   bool resume = true;   ///< reuse finished tasks found in <output>/.runs/
   bool figures = true;  ///< write one PNG per map
   FollowOptions follow;
-  RunInfo run_info;  ///< command, revision, machine for the table's header
+  RunInfo run_info;  ///< command, revision, machine for the table's header (resumed is set)
 
   void validate() const;
 };

@@ -1,0 +1,215 @@
+#include "terranav/experiments/mapping_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+#include <vector>
+
+#include "terranav/core/atomic_file.hpp"
+#include "terranav/core/error.hpp"
+#include "terranav/core/random.hpp"
+#include "terranav/core/statistics.hpp"
+#include "terranav/experiments/input.hpp"
+#include "terranav/mapping/depth_camera.hpp"
+#include "terranav/mapping/elevation_mapper.hpp"
+#include "terranav/mapping/point_cloud_io.hpp"
+#include "terranav/viz/map_figure.hpp"
+
+namespace terranav {
+namespace {
+
+// How well the fused map matches the ground truth over the cells both know.
+struct MapError {
+  double rms_m = std::nan("");
+  double median_m = std::nan("");
+  double p95_m = std::nan("");
+  double max_m = std::nan("");
+  double mean_sigma_m = std::nan("");
+};
+
+MapError compare(const ElevationMap& fused, const ElevationMap& truth) {
+  std::vector<double> errors;
+  double sum2 = 0.0, sum_sigma = 0.0;
+  for (int iy = 0; iy < fused.sizeY(); ++iy)
+    for (int ix = 0; ix < fused.sizeX(); ++ix) {
+      if (!fused.isKnown(ix, iy) || !truth.isKnown(ix, iy)) continue;
+      const double e = std::abs(static_cast<double>(fused.at(ix, iy)) - truth.at(ix, iy));
+      errors.push_back(e);
+      sum2 += e * e;
+      sum_sigma += std::sqrt(static_cast<double>(fused.variance()(ix, iy)));
+    }
+  MapError m;
+  if (errors.empty()) return m;
+  std::sort(errors.begin(), errors.end());
+  const double n = static_cast<double>(errors.size());
+  m.rms_m = std::sqrt(sum2 / n);
+  m.median_m = nearestRank(errors, 0.5);
+  m.p95_m = nearestRank(errors, 0.95);
+  m.max_m = errors.back();
+  m.mean_sigma_m = sum_sigma / n;
+  return m;
+}
+
+std::string mm(double metres) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(1) << 1000.0 * metres << " mm";
+  return s.str();
+}
+
+/// The line driven and what the fused map came to.
+struct MappingOutcome {
+  std::string name;  ///< display name of the input
+  Eigen::Vector2d a, b;
+  Path scan_poses;
+  MapError error;
+  double known_pct = 0;
+};
+
+// The line's start and goal: the given ones, else the task's (the first task by default).
+void resolveLine(const MappingRunOptions& o, const Scenario& scenario, Pose2& start, Pose2& goal) {
+  if (o.line_given) {
+    TERRANAV_REQUIRE(o.task_id < 0, "map", "--task", "give either --task or --start/--goal",
+                     toText(o.task_id));
+    start = o.start;
+    goal = o.goal;
+    return;
+  }
+  TERRANAV_REQUIRE(!scenario.tasks.empty(), o.input, "--task",
+                   "the input has no tasks; give --start and --goal", "");
+  const NavTask& task =
+      o.task_id >= 0 ? findTask(scenario, o.input, o.task_id) : scenario.tasks.front();
+  start = task.start;
+  goal = task.goal;
+}
+
+// Scans along the line from a to b into the mapper; returns the scan poses.
+Path scanLine(const MappingRunOptions& o, const ElevationMap& truth, const Eigen::Vector2d& a,
+              const Eigen::Vector2d& b, ElevationMapper& mapper, std::ostream& out) {
+  const double yaw = (b - a).squaredNorm() > 0 ? std::atan2(b.y() - a.y(), b.x() - a.x()) : 0.0;
+  const DepthCamera camera;
+  RandomEngine rng(o.seed);
+  Path scan_poses;
+  for (int k = 0; k < o.scans; ++k) {
+    const double s = o.scans == 1 ? 0.0 : static_cast<double>(k) / (o.scans - 1);
+    const Eigen::Vector2d xy = a + s * (b - a);
+    const auto ground = truth.heightAt(xy);
+    TERRANAV_REQUIRE(ground.has_value(), o.input, "scan pose",
+                     "the line from start to goal crosses unknown cells",
+                     toText(xy.x()) + "," + toText(xy.y()));
+    const Eigen::Isometry3d pose = DepthCamera::mountedPose(
+        {xy.x(), xy.y(), *ground + o.camera_height_m}, yaw, o.camera_pitch_rad);
+    if (k > 0) mapper.addMotionVariance(o.motion_sigma_m * o.motion_sigma_m);
+    const PointCloud cloud = camera.capture(truth, pose, rng);
+    if (!o.clouds_dir.empty() && cloud.size() > 0) {  // an empty cloud file is bad input
+      std::ostringstream name;
+      name << o.clouds_dir << "/scan_" << std::setw(3) << std::setfill('0') << k + 1 << ".pcd";
+      savePointCloud(cloud, name.str());
+    }
+    const IntegrationSummary summary = mapper.integrate(cloud);
+    out << "scan " << k + 1 << "/" << o.scans << ": " << summary.toString() << "\n";
+    scan_poses.push_back({xy.x(), xy.y(), yaw});
+  }
+  return scan_poses;
+}
+
+void writeFigure(const MappingRunOptions& o, const MappingOutcome& m, const ElevationMap& fused,
+                 const ElevationMap& truth) {
+  viz::LayerFigureSpec spec;
+  spec.title = m.name + ": elevation mapped from " + std::to_string(o.scans) + " depth scans";
+  spec.colour_bar_label = "elevation [m]";
+  if (const auto range = truth.heightRange())
+    spec.range = viz::ValueRange{range->first, range->second};
+  viz::Figure figure = viz::elevationFigure(fused, spec);
+  viz::LineStyle line;
+  line.colour = {0.85, 0.1, 0.1, 1.0};
+  line.width_px = 2.0;
+  figure.drawPath(m.scan_poses, line);
+  figure.addLegendEntry("robot's line, scans at its poses", line);
+  viz::MarkerStyle marker = viz::startMarkerStyle();
+  marker.radius_px = 3.0;
+  for (const Pose2& p : m.scan_poses) figure.drawMarker(p.position(), marker);
+  figure.writePng(o.png);
+}
+
+std::string summaryMarkdown(const MappingRunOptions& o, const MappingOutcome& m,
+                            const ElevationMap& fused) {
+  const MapError& err = m.error;
+  std::ostringstream md;
+  md << "# Elevation mapping: " << m.name << "\n\n"
+     << o.run_info.markdown() << "- scans: " << o.scans << " along (" << m.a.x() << ", "
+     << m.a.y() << ") -> (" << m.b.x() << ", " << m.b.y() << "), camera " << o.camera_height_m
+     << " m above the ground, pitched " << o.camera_pitch_rad
+     << " rad down; motion sigma per scan " << o.motion_sigma_m << " m; seed " << o.seed << "\n\n"
+     << "| known cells | % of the map | median error | 95th percentile | RMS error | max error "
+        "| mean estimated sigma |\n|---|---|---|---|---|---|---|\n"
+     << "| " << fused.knownCount() << " | " << std::fixed << std::setprecision(1) << m.known_pct
+     << " | " << mm(err.median_m) << " | " << mm(err.p95_m) << " | " << mm(err.rms_m) << " | "
+     << mm(err.max_m) << " | " << mm(err.mean_sigma_m) << " |\n\n"
+     << "Errors are |fused - true| over the cells both maps know. The largest sit in front of "
+        "walls: depth noise along a ray that grazes a wall moves some of its points into the "
+        "cell before it, which then keeps the highest of them (mixed pixels, as with a real "
+        "depth camera).\n";
+  return md.str();
+}
+
+}  // namespace
+
+void MappingRunOptions::validate() const {
+  const char* cmd = "map";
+  TERRANAV_REQUIRE(scans >= 1 && scans <= 10000, cmd, "--scans", "must be between 1 and 10000",
+                   toText(scans));
+  TERRANAV_REQUIRE(std::isfinite(camera_height_m) && camera_height_m > 0.0, cmd,
+                   "--camera-height", "must be positive", toText(camera_height_m));
+  TERRANAV_REQUIRE(std::isfinite(camera_pitch_rad) && std::abs(camera_pitch_rad) < M_PI / 2, cmd,
+                   "--camera-pitch", "must be in (-pi/2, pi/2)", toText(camera_pitch_rad));
+  TERRANAV_REQUIRE(std::isfinite(motion_sigma_m) && motion_sigma_m >= 0.0, cmd, "--motion-sigma",
+                   "must be zero or positive", toText(motion_sigma_m));
+}
+
+void runMapping(const MappingRunOptions& o, std::ostream& out) {
+  o.validate();
+  const Scenario scenario = loadInput(o.input, o.authors_data);
+  const ElevationMap& truth = scenario.map;
+  Pose2 start, goal;
+  resolveLine(o, scenario, start, goal);
+  MappingOutcome m;
+  m.name = displayName(scenario, o.input);
+  m.a = start.position();
+  m.b = goal.position();
+  for (const auto& [name, p] : {std::pair{"--start", m.a}, std::pair{"--goal", m.b}})
+    TERRANAV_REQUIRE(truth.heightAt(p).has_value(), o.input, name,
+                     "is off the map or over unknown cells", toText(p.x()) + "," + toText(p.y()));
+  ElevationMapper mapper(truth.geometry(), o.mapper_params.empty()
+                                               ? ElevationMapperParams{}
+                                               : loadElevationMapperParams(o.mapper_params));
+  out << m.name << ": " << o.scans << " scans from (" << m.a.x() << ", " << m.a.y() << ") to ("
+      << m.b.x() << ", " << m.b.y() << ")\n";
+  m.scan_poses = scanLine(o, truth, m.a, m.b, mapper, out);
+  const ElevationMap& fused = mapper.map();
+  m.error = compare(fused, truth);
+  m.known_pct = 100.0 * static_cast<double>(fused.knownCount()) /
+                static_cast<double>(fused.geometry().cellCount());
+  std::ostringstream result;
+  result << std::fixed << std::setprecision(1) << "known cells " << fused.knownCount() << " ("
+         << m.known_pct << " % of the map); height error against the ground truth: median "
+         << mm(m.error.median_m) << ", 95th percentile " << mm(m.error.p95_m) << ", RMS "
+         << mm(m.error.rms_m) << ", max " << mm(m.error.max_m) << "; mean estimated sigma "
+         << mm(m.error.mean_sigma_m);
+  out << result.str() << "\n";
+  if (!o.output.empty()) {
+    saveElevationMap(fused, o.output);
+    out << "wrote " << o.output << "\n";
+  }
+  if (!o.png.empty()) {
+    writeFigure(o, m, fused, truth);
+    out << "wrote " << o.png << "\n";
+  }
+  if (!o.summary.empty()) {
+    writeFileAtomically(o.summary, summaryMarkdown(o, m, fused));
+    out << "wrote " << o.summary << "\n";
+  }
+}
+
+}  // namespace terranav

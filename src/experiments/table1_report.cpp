@@ -1,0 +1,242 @@
+#include "table1_report.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include "terranav/core/atomic_file.hpp"
+#include "terranav/core/error.hpp"
+#include "terranav/viz/map_figure.hpp"
+
+namespace terranav {
+
+namespace fs = std::filesystem;
+
+AuthorsTaskResult readAuthorsTaskResult(const std::string& path) {
+  std::ifstream in(path);
+  TERRANAV_REQUIRE(static_cast<bool>(in), path, "file", "cannot be read", path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) {
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first != std::string::npos) lines.push_back(line.substr(first));
+  }
+  TERRANAV_REQUIRE(lines.size() >= 3, path, "lines", "expected poses, True/False, a time",
+                   toText(lines.size()));
+  AuthorsTaskResult r;
+  const std::string& flag = lines[lines.size() - 2];
+  TERRANAV_REQUIRE(flag.rfind("True", 0) == 0 || flag.rfind("False", 0) == 0, path,
+                   "line " + toText(lines.size() - 1), "expected True or False", flag);
+  r.reached = flag.rfind("True", 0) == 0;
+  try {
+    r.control_time_s = std::stod(lines.back());
+  } catch (const std::exception&) {
+    throwInputError(path, "line " + toText(lines.size()), "expected a time in seconds",
+                    lines.back());
+  }
+  double px = 0, py = 0;
+  for (std::size_t i = 0; i + 2 < lines.size(); ++i) {
+    std::istringstream s(lines[i]);
+    double x, y, yaw;
+    TERRANAV_REQUIRE(static_cast<bool>(s >> x >> y >> yaw), path, "line " + toText(i + 1),
+                     "expected x y yaw", lines[i]);
+    if (i > 0) r.path_length_m += std::hypot(x - px, y - py);
+    px = x;
+    py = y;
+    ++r.steps;
+  }
+  return r;
+}
+
+namespace table1 {
+namespace {
+
+/// The authors' figures for one map and method from their per-task results files.
+struct AuthorsFigures {
+  int solved = 0, total = 0;
+  double length_own = NAN, time_own = NAN, length_both = NAN, time_both = NAN, control_ms = NAN;
+};
+
+std::optional<AuthorsFigures> authorsFigures(const std::string& dir, int map_index,
+                                             const std::string& tag, const std::string& other_tag,
+                                             int tasks) {
+  if (dir.empty() || map_index == 0 || tag.empty()) return std::nullopt;
+  const auto file = [&](const std::string& t, int k) {
+    return dir + "/results/map_" + std::to_string(map_index) + "_" + t + "_result_task_" +
+           std::to_string(k) + ".txt";
+  };
+  if (!fs::exists(file(tag, 0))) return std::nullopt;
+  AuthorsFigures f;
+  std::vector<double> lo, to, lb, tb, c;
+  for (int k = 0; k < tasks; ++k) {
+    if (!fs::exists(file(tag, k))) break;
+    const AuthorsTaskResult r = readAuthorsTaskResult(file(tag, k));
+    ++f.total;
+    c.push_back(r.control_time_s * 1e3);
+    if (!r.reached) continue;
+    ++f.solved;
+    lo.push_back(r.path_length_m);
+    to.push_back(r.steps * 0.1);
+    const bool other =
+        fs::exists(file(other_tag, k)) && readAuthorsTaskResult(file(other_tag, k)).reached;
+    if (other) {
+      lb.push_back(r.path_length_m);
+      tb.push_back(r.steps * 0.1);
+    }
+  }
+  f.length_own = mean(lo);
+  f.time_own = mean(to);
+  f.length_both = mean(lb);
+  f.time_both = mean(tb);
+  f.control_ms = mean(c);
+  return f;
+}
+
+void writeFigure(const MapContext& mc, const std::vector<const TaskRecord*>& records,
+                 const std::vector<std::string>& methods, const std::string& path) {
+  viz::LayerFigureSpec spec;
+  spec.title = std::string(mc.spec->label) + ": trajectories";
+  spec.colour_bar_label = "elevation [m]";
+  spec.width_px = 1000;
+  viz::Figure figure = viz::elevationFigure(mc.map, spec);
+  figure.drawMask(mc.safety_layers->traversable, 0, viz::Rgba{0.35, 0.0, 0.45, 0.35});
+  figure.addLegendEntry("untraversable (Sock)", viz::Rgba{0.35, 0.0, 0.45, 0.35});
+  for (const std::string& id : methods) {
+    const MethodSpec& m = findMethod(id);
+    viz::LineStyle style;
+    style.colour = m.colour;
+    style.width_px = 1.2;
+    viz::LineStyle failed = style;
+    failed.dashed = true;
+    failed.width_px = 2.0;
+    for (const TaskRecord* r : records)
+      if (r->method == id) figure.drawPath(r->trajectory, r->reached() ? style : failed);
+    style.colour.a = 1.0;
+    figure.addLegendEntry(id + " (dashed: failed)", style);
+  }
+  std::vector<NavTask> tasks;
+  std::set<int> ids;
+  for (const TaskRecord* r : records) ids.insert(r->task);
+  for (const NavTask& t : mc.tasks)
+    if (ids.count(t.id)) tasks.push_back(t);
+  viz::drawTasks(figure, tasks);
+  figure.writePng(path);
+}
+
+// The table's title, provenance and protocol paragraphs and its column header.
+std::string tableHead(const Table1Options& o, const RunInfo& info) {
+  std::ostringstream md;
+  md << "# Table 1: MPPI path following with the paper's terrain cost functions\n\n"
+     << info.markdown() << "\n"
+     << "Protocol (the authors' runner): kinematic unicycle at dt " << o.follow.dt
+     << " s, reference = straight line from the current pose to the goal rebuilt every step, "
+     << "success = within " << o.follow.goal_tolerance_m << " m of the goal in at most "
+     << o.follow.max_steps << " steps. Safe success additionally requires every executed "
+     << "pose to pass the shared pose-validity predicate (footprint cells known and Sock-"
+     << "traversable, plane-fit slope <= 0.2 rad and roughness <= 0.01 m, static tip-over "
+     << "margin, chassis clear of the terrain). Methods: SR / ST = the authors' parameter sets "
+     << "unchanged (scenarios/controllers/authors_*.yaml); SR+ / ST+ = tuned presets "
+     << "(scenarios/controllers/terranav_*.yaml). Seed " << o.seed << ".\n\n"
+     << "Columns: *both* = mean over the tasks of that map solved by every method in this "
+     << "table (the paper's rule); *own* = over the method's own successes; failures = timeout "
+     << "/ stuck (no 0.1 m progress in 20 s) / collision (every sample in collision for "
+     << o.follow.blocked_steps_to_abort << " steps); control time = wall time of one "
+     << "control computation on this machine (mean and 95th percentile over all steps). "
+     << "Paper = its Table 1; authors' files = recomputed from their per-task results.\n\n";
+  md << "| map | method | success | safe success | failures t/s/c | length both, m | time both, "
+        "s | length own, m | time own, s | control mean, ms | control p95, ms | paper: success "
+        "/ length / time | authors' files: success / length own / time own / control ms |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  return md.str();
+}
+
+// The paper's and the authors' files' figures for one table row, "-" where there are none.
+std::string referenceCells(const MapContext& mc, const std::string& id,
+                           const std::string& authors_dir) {
+  const MethodSpec& m = findMethod(id);
+  std::string paper = "-", authors = "-";
+  if (const auto p = paperTable1(mc.spec->authors_index, id))
+    paper = fmt(p->success_pct, 0) + "% / " + fmt(p->length_m) + " / " + fmt(p->time_s);
+  const std::string other = std::string(m.authors_tag) == "sr" ? "trav" : "sr";
+  if (const auto a =
+          authorsFigures(authors_dir, mc.spec->authors_index, m.authors_tag, other, 100))
+    authors = std::to_string(a->solved) + "/" + std::to_string(a->total) + " / " +
+              fmt(a->length_own) + " / " + fmt(a->time_own) + " / " + fmt(a->control_ms, 1);
+  return paper + " | " + authors;
+}
+
+// One row of the table: method `id` on the map, over the records of that map.
+std::string tableRow(const MapContext& mc, const std::string& id,
+                     const std::vector<const TaskRecord*>& of_map, const std::set<int>& both,
+                     const std::string& authors_dir) {
+  int n = 0, ok = 0, safe = 0, timeout = 0, stuck = 0, collision = 0;
+  std::vector<double> lb, tb, lo, to, ct;
+  for (const TaskRecord* r : of_map) {
+    if (r->method != id) continue;
+    ++n;
+    ct.insert(ct.end(), r->control_time_s.begin(), r->control_time_s.end());
+    if (r->status == FollowStatus::kTimeout) ++timeout;
+    if (r->status == FollowStatus::kStuck) ++stuck;
+    if (r->status == FollowStatus::kCollision) ++collision;
+    if (!r->reached()) continue;
+    ++ok;
+    if (r->safe) ++safe;
+    lo.push_back(r->path_length_m);
+    to.push_back(r->sim_time_s);
+    if (both.count(r->task)) {
+      lb.push_back(r->path_length_m);
+      tb.push_back(r->sim_time_s);
+    }
+  }
+  std::ostringstream md;
+  md << "| " << mc.spec->label << " | " << id << " | " << ok << "/" << n << " | " << safe << "/"
+     << n << " | " << timeout << "/" << stuck << "/" << collision << " | " << fmt(mean(lb))
+     << " | " << fmt(mean(tb)) << " | " << fmt(mean(lo)) << " | " << fmt(mean(to)) << " | "
+     << fmt(mean(ct) * 1e3, 3) << " | " << fmt(percentile(ct, 0.95) * 1e3, 3) << " | "
+     << referenceCells(mc, id, authors_dir) << " |\n";
+  return md.str();
+}
+
+// tasks.csv and the resolved configuration of every method.
+void writeTasksAndConfig(const ReportInput& in) {
+  const Table1Options& o = *in.options;
+  std::ostringstream csv;
+  csv << kCsvHeader << '\n';
+  for (const TaskRecord* r : in.records) csv << csvRow(*r) << '\n';
+  writeFileAtomically(o.output_dir + "/tasks.csv", csv.str());
+  for (const auto& pc : *in.pairs)
+    if (pc->map == in.maps->front().get())
+      writeFileAtomically(o.output_dir + "/config/" + pc->method->id + ".yaml",
+                          "# resolved from scenarios/controllers/" +
+                              std::string(pc->method->preset) + "\n" + toYaml(pc->preset));
+}
+
+}  // namespace
+
+std::string writeReport(const ReportInput& in, const RunInfo& info) {
+  const Table1Options& o = *in.options;
+  writeTasksAndConfig(in);
+  std::string md = tableHead(o, info);
+  for (const auto& mc : *in.maps) {
+    std::vector<const TaskRecord*> of_map;
+    for (const TaskRecord* r : in.records)
+      if (r->map == mc->spec->id) of_map.push_back(r);
+    std::set<int> both;
+    for (const NavTask& t : mc->tasks) both.insert(t.id);
+    for (const TaskRecord* r : of_map)
+      if (!r->reached()) both.erase(r->task);
+    for (const std::string& id : *in.method_ids)
+      md += tableRow(*mc, id, of_map, both, o.authors_data_dir);
+    if (o.figures) writeFigure(*mc, of_map, *in.method_ids, o.output_dir + "/" + mc->spec->id + ".png");
+  }
+  md += "\nFiles: `tasks.csv` (one row per task: status, safety, length, time, control time), "
+        "`config/<method>.yaml` (resolved presets), `<map>.png` (trajectories over the "
+        "elevation map, failed runs dashed; violet = untraversable).\n";
+  writeFileAtomically(o.output_dir + "/table1.md", md);
+  return md;
+}
+
+}  // namespace table1
+}  // namespace terranav
