@@ -26,9 +26,7 @@ inline benchmark::Counter secondsPerItem(double items_per_iteration) {
 }
 
 inline int benchmarkMain(int argc, char** argv, const BenchmarkMainHooks& hooks = {}) {
-  std::printf(
-      "%s",
-      collectRunInfo(argc, argv, TERRANAV_BUILD_FLAGS).markdown().c_str());
+  std::printf("%s", collectRunInfo(argc, argv, TERRANAV_BUILD_FLAGS).markdown().c_str());
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   if (hooks.register_benchmarks) hooks.register_benchmarks();

@@ -1,112 +1,18 @@
 // terranav follow: one task of a scenario with an MPPI controller preset, rendered as a figure.
 
-#include <filesystem>
-#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "terranav/core/error.hpp"
-#include "terranav/costs/terrain_cost_model.hpp"
-#include "terranav/costs/trajectory_cost.hpp"
-#include "terranav/navigation/path_follower.hpp"
-#include "terranav/terrain/terrain_analysis.hpp"
-#include "terranav/viz/map_figure.hpp"
-#include "terranav/viz/path_csv.hpp"
+#include "terranav/experiments/follow_run.hpp"
 
 namespace terranav::apps {
 
-namespace {
-
-struct FollowCommandOptions {
-  std::string input;
-  std::string authors_data;
-  std::string controller;
-  std::string source_dir;
-  std::string output;
-  std::string csv;
-  int task_id = 0;
-  std::uint64_t seed = 1;
-};
-
-/// A preset path: an existing file, else <source>/scenarios/controllers/<name>.yaml.
-std::string resolvePreset(const FollowCommandOptions& o, const Scenario& scenario) {
-  if (o.controller.empty()) {
-    if (!scenario.controller_file.empty()) return scenario.controller_file;
-    return o.source_dir + "/scenarios/controllers/authors_sr.yaml";
-  }
-  if (std::filesystem::exists(o.controller)) return o.controller;
-  const std::string named = o.source_dir + "/scenarios/controllers/" + o.controller + ".yaml";
-  TERRANAV_REQUIRE(std::filesystem::exists(named), "follow", "--controller",
-                   "neither a file nor a preset in " + o.source_dir + "/scenarios/controllers",
-                   o.controller);
-  return named;
-}
-
-void runFollow(const FollowCommandOptions& o) {
-  const Scenario scenario = loadInput(o.input, o.authors_data);
-  const NavTask* task = &findTask(scenario, o.input, o.task_id);
-  const ControllerPreset preset = loadControllerPreset(resolvePreset(o, scenario));
-  const TerrainLayers layers = analyzeTerrain(scenario.map, preset.terrain);
-  const TerrainLayers safety_layers = analyzeTerrain(scenario.map, {});
-  const TerrainCostModel terrain(scenario.map, layers, preset.costs);
-  const TrajectoryCost cost(terrain);
-  MppiParams params = preset.mppi;
-  params.seed = o.seed;
-  MppiController controller(cost, params);
-  const PoseValidity validity(scenario.map, safety_layers, RobotParams{});
-  const FollowResult r = followTask(controller, validity, *task);
-
-  double control_mean = 0;
-  for (double t : r.control_time_s) control_mean += t;
-  if (!r.control_time_s.empty()) control_mean /= static_cast<double>(r.control_time_s.size());
-  std::cout << std::fixed << std::setprecision(3) << displayName(scenario, o.input) << " task "
-            << task->id << " with " << preset.name << ": " << toString(r.status)
-            << (r.reached ? (r.safe ? " (safe)"
-                                    : " (unsafe poses: " + std::to_string(r.unsafe_poses) +
-                                          ", first " + r.first_fault + ")")
-                          : "")
-            << ", steps " << r.steps << ", sim time " << r.sim_time_s << " s, path length "
-            << r.path_length_m << " m, final distance " << r.final_distance_m
-            << " m, all-collision steps " << r.all_collision_steps << ", control time "
-            << control_mean * 1e3 << " ms/step\n";
-
-  const std::string png = o.output.empty() ? "follow_" + displayName(scenario, o.input) + "_task_" +
-                                                 std::to_string(task->id) + ".png"
-                                           : o.output;
-  viz::LayerFigureSpec spec;
-  spec.title = displayName(scenario, o.input) + ", task " + std::to_string(task->id) + ", " +
-               preset.name + ": " + toString(r.status);
-  spec.colour_bar_label = "elevation [m]";
-  viz::Figure figure = viz::elevationFigure(scenario.map, spec);
-  const viz::Rgba untraversable{0.35, 0.0, 0.45, 0.45};
-  figure.drawMask(safety_layers.traversable, 0, untraversable);
-  figure.addLegendEntry("untraversable", untraversable);
-  viz::LineStyle straight;
-  straight.colour = {0.2, 0.2, 0.2, 0.8};
-  straight.dashed = true;
-  straight.width_px = 1.5;
-  figure.drawPath({task->start, task->goal}, straight);
-  figure.addLegendEntry("start-goal line", straight);
-  viz::LineStyle traj;
-  traj.colour = {0.85, 0.1, 0.1, 1.0};
-  figure.drawPath(r.trajectory, traj);
-  figure.addLegendEntry("trajectory", traj);
-  viz::drawTasks(figure, {*task});
-  figure.writePng(png);
-  std::cout << "wrote " << png << "\n";
-  if (!o.csv.empty()) {
-    viz::writePathCsv(r.trajectory, o.csv);
-    std::cout << "wrote " << o.csv << "\n";
-  }
-}
-
-}  // namespace
-
 void addFollowCommand(CLI::App& app) {
-  auto o = std::make_shared<FollowCommandOptions>();
+  auto o = std::make_shared<FollowRunOptions>();
   o->source_dir = sourceDirDefault();
   CLI::App* cmd = app.add_subcommand(
       "follow", "Run one task with the MPPI path follower (authors' protocol) and render it");
@@ -121,7 +27,7 @@ void addFollowCommand(CLI::App& app) {
   cmd->add_option("--csv", o->csv, "Also write the trajectory as CSV (x,y,yaw)");
   cmd->add_option("--source-dir", o->source_dir,
                   "Repository root holding scenarios/ (default: $TERRANAV_SOURCE_DIR or .)");
-  cmd->callback([o] { runFollow(*o); });
+  cmd->callback([o] { runFollow(*o, std::cout); });
 }
 
 }  // namespace terranav::apps

@@ -1,5 +1,6 @@
 // terranav: command-line entry point. Subcommands register in commands.hpp.
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -9,7 +10,10 @@
 #include "commands.hpp"
 
 int main(int argc, char** argv) {
-  const std::vector<std::string> command_line(argv, argv + argc);
+  // Every argument as given, for the provenance of results; the program by its name only, so
+  // the same command reads the same from any folder.
+  std::vector<std::string> command_line(argv, argv + argc);
+  if (!command_line.empty()) command_line[0] = std::filesystem::path(argv[0]).filename().string();
   CLI::App app{"Navigation over uneven terrain on 2.5D elevation maps.", "terranav"};
   app.require_subcommand(1);
   terranav::apps::addRenderCommand(app);

@@ -42,7 +42,8 @@ void addPlanCommand(CLI::App& app) {
     options.line_given = !state->start.empty() || !state->goal.empty();
     if (options.line_given && options.task_id < 0) {
       TERRANAV_REQUIRE(!state->start.empty() && !state->goal.empty(), "plan", "--start/--goal",
-                       "both are required unless --task is given", state->start + " " + state->goal);
+                       "both are required unless --task is given",
+                       state->start + " " + state->goal);
       options.start = parsePose(state->start, "plan", "--start", options.start_yaw_given);
       options.goal = parsePose(state->goal, "plan", "--goal", options.goal_yaw_given);
     }

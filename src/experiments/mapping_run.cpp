@@ -138,10 +138,10 @@ std::string summaryMarkdown(const MappingRunOptions& o, const MappingOutcome& m,
   const MapError& err = m.error;
   std::ostringstream md;
   md << "# Elevation mapping: " << m.name << "\n\n"
-     << o.run_info.markdown() << "- scans: " << o.scans << " along (" << m.a.x() << ", "
-     << m.a.y() << ") -> (" << m.b.x() << ", " << m.b.y() << "), camera " << o.camera_height_m
-     << " m above the ground, pitched " << o.camera_pitch_rad
-     << " rad down; motion sigma per scan " << o.motion_sigma_m << " m; seed " << o.seed << "\n\n"
+     << o.run_info.markdown() << "- scans: " << o.scans << " along (" << m.a.x() << ", " << m.a.y()
+     << ") -> (" << m.b.x() << ", " << m.b.y() << "), camera " << o.camera_height_m
+     << " m above the ground, pitched " << o.camera_pitch_rad << " rad down; motion sigma per scan "
+     << o.motion_sigma_m << " m; seed " << o.seed << "\n\n"
      << "| known cells | % of the map | median error | 95th percentile | RMS error | max error "
         "| mean estimated sigma |\n|---|---|---|---|---|---|---|\n"
      << "| " << fused.knownCount() << " | " << std::fixed << std::setprecision(1) << m.known_pct
@@ -160,8 +160,8 @@ void MappingRunOptions::validate() const {
   const char* cmd = "map";
   TERRANAV_REQUIRE(scans >= 1 && scans <= 10000, cmd, "--scans", "must be between 1 and 10000",
                    toText(scans));
-  TERRANAV_REQUIRE(std::isfinite(camera_height_m) && camera_height_m > 0.0, cmd,
-                   "--camera-height", "must be positive", toText(camera_height_m));
+  TERRANAV_REQUIRE(std::isfinite(camera_height_m) && camera_height_m > 0.0, cmd, "--camera-height",
+                   "must be positive", toText(camera_height_m));
   TERRANAV_REQUIRE(std::isfinite(camera_pitch_rad) && std::abs(camera_pitch_rad) < M_PI / 2, cmd,
                    "--camera-pitch", "must be in (-pi/2, pi/2)", toText(camera_pitch_rad));
   TERRANAV_REQUIRE(std::isfinite(motion_sigma_m) && motion_sigma_m >= 0.0, cmd, "--motion-sigma",

@@ -75,13 +75,15 @@ Fingerprint experimentFingerprint(const Experiment& e, const OmplBenchmarkOption
       << contentHash(std::string(reinterpret_cast<const char*>(z.data()),
                                  sizeof(float) * static_cast<std::size_t>(z.size())));
   query << std::setprecision(17) << e.query << ' ' << task.id << ' ' << task.start.x << ' '
-        << task.start.y << ' ' << task.start.yaw << ' ' << task.goal.x << ' ' << task.goal.y
-        << ' ' << task.goal.yaw;
-  options << std::setprecision(17) << e.runs << ' ' << o.time_limit_s << ' ' << o.objective
-          << ' ' << o.seed;
+        << task.start.y << ' ' << task.start.yaw << ' ' << task.goal.x << ' ' << task.goal.y << ' '
+        << task.goal.yaw;
+  options << std::setprecision(17) << e.runs << ' ' << o.time_limit_s << ' ' << o.objective << ' '
+          << o.seed;
   std::string planners;
   for (const auto& p : e.planners) planners += p + " ";
-  return fp.add("map", map.str()).add("query", query.str()).add("options", options.str())
+  return fp.add("map", map.str())
+      .add("query", query.str())
+      .add("options", options.str())
       .add("planners", planners);
 }
 
@@ -259,8 +261,7 @@ void OmplBenchmarkOptions::validate() const {
                      "--planners", "unknown planner", p);
 }
 
-OmplBenchmarkSummary runOmplBenchmarkSuite(const OmplBenchmarkOptions& options,
-                                           std::ostream& out) {
+OmplBenchmarkSummary runOmplBenchmarkSuite(const OmplBenchmarkOptions& options, std::ostream& out) {
   using namespace ompl_bench;
   options.validate();
   OmplBenchmarkOptions o = resolved(options);
@@ -286,10 +287,9 @@ OmplBenchmarkSummary runOmplBenchmarkSuite(const OmplBenchmarkOptions& options,
     std::optional<std::vector<BenchmarkRun>> got;
     if (o.resume && fs::exists(e.log_file))
       if (const auto text = store.load(e.name, e.fingerprint)) got = parseRows(*text);
-    out << "[" << k + 1 << "/" << experiments.size() << "] " << e.map->name << " query "
-        << e.query << " (task " << e.map->queries[e.query].id << "), " << e.group << ": "
-        << e.planners.size() << " planners x " << e.runs << " runs" << (got ? " (resumed)" : "")
-        << std::endl;
+    out << "[" << k + 1 << "/" << experiments.size() << "] " << e.map->name << " query " << e.query
+        << " (task " << e.map->queries[e.query].id << "), " << e.group << ": " << e.planners.size()
+        << " planners x " << e.runs << " runs" << (got ? " (resumed)" : "") << std::endl;
     if (got) {
       ++summary.resumed;
     } else if ((got = runExperimentForked(e, o, store, out))) {

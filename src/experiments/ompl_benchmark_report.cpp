@@ -108,7 +108,8 @@ struct PlannerStats {
 };
 
 // The statistics of each planner of `planner_order` that has runs on the map, in that order.
-std::vector<PlannerStats> plannerStats(const std::string& map_name, const std::vector<BenchmarkRun>& rows,
+std::vector<PlannerStats> plannerStats(const std::string& map_name,
+                                       const std::vector<BenchmarkRun>& rows,
                                        const std::vector<std::string>& planner_order) {
   std::map<int, const BenchmarkRun*> theta;
   for (const BenchmarkRun& r : rows)

@@ -77,7 +77,6 @@ PlanResult planInChildProcess(const TerrainPlanningContext& context, const PlanR
   return deserialize(message.substr(1), request.planner);
 }
 
-
 namespace {
 
 // The request of the options: the task's start and goal, or the given ones.

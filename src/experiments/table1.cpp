@@ -40,8 +40,10 @@ std::unique_ptr<MapContext> loadMap(const MapSpec& spec, const Table1Options& op
   mc->spec = &spec;
   if (spec.authors_index > 0) {
     TERRANAV_REQUIRE(have_authors, "bench table1", "--authors-data",
-                     "map " + std::string(spec.id) + " needs the authors' folder (with "
-                     "data/map_1.xml)", options.authors_data_dir);
+                     "map " + std::string(spec.id) +
+                         " needs the authors' folder (with "
+                         "data/map_1.xml)",
+                     options.authors_data_dir);
     const std::string n = std::to_string(spec.authors_index);
     mc->input_files = {options.authors_data_dir + "/data/map_" + n + ".xml",
                        options.authors_data_dir + "/data/tasks_map_" + n + ".xml"};
@@ -88,8 +90,8 @@ Fingerprint pairFingerprint(const PairContext& pc, const Table1Options& o) {
            << o.follow.stuck_min_progress_m << ' ' << o.follow.blocked_steps_to_abort;
   fp.add("resolved_preset", contentHash(toYaml(pc.preset)));
   fp.add("protocol", protocol.str());
-  fp.add("map_size", toText(pc.map->map.geometry().size_x) + " " +
-                         toText(pc.map->map.geometry().size_y));
+  fp.add("map_size",
+         toText(pc.map->map.geometry().size_x) + " " + toText(pc.map->map.geometry().size_y));
   return fp;
 }
 
@@ -104,10 +106,9 @@ std::vector<Job> makeJobs(const std::vector<std::unique_ptr<PairContext>>& pairs
       task << std::setprecision(17) << t.start.x << ' ' << t.start.y << ' ' << t.start.yaw << ' '
            << t.goal.x << ' ' << t.goal.y << ' ' << t.goal.yaw;
       fp.add("task", task.str());
-      jobs.push_back({pc.get(), &t,
-                      std::string(pc->map->spec->id) + "_" + pc->method->id + "_" +
-                          std::to_string(t.id),
-                      fp});
+      jobs.push_back(
+          {pc.get(), &t,
+           std::string(pc->map->spec->id) + "_" + pc->method->id + "_" + std::to_string(t.id), fp});
     }
   }
   return jobs;
@@ -116,11 +117,12 @@ std::vector<Job> makeJobs(const std::vector<std::unique_ptr<PairContext>>& pairs
 // Runs one job and stores its record.
 TaskRecord runJob(const Job& job, const Table1Options& options, const ResultStore& store) {
   MppiParams params = job.pair->preset.mppi;
-  params.seed = deriveSeed(options.seed, hashText(std::string(job.pair->map->spec->id) + "/" +
-                                                  job.pair->method->id + "/" +
-                                                  std::to_string(job.task->id)));
+  params.seed =
+      deriveSeed(options.seed, hashText(std::string(job.pair->map->spec->id) + "/" +
+                                        job.pair->method->id + "/" + std::to_string(job.task->id)));
   MppiController controller(*job.pair->cost, params);
-  const FollowResult f = followTask(controller, *job.pair->map->validity, *job.task, options.follow);
+  const FollowResult f =
+      followTask(controller, *job.pair->map->validity, *job.task, options.follow);
   TaskRecord r = makeRecord(job.pair->map->spec->id, job.pair->method->id, job.task->id, f);
   store.save(job.key, job.fingerprint, serialize(r));
   return r;
@@ -132,8 +134,12 @@ class JobPool {
   JobPool(const std::vector<Job>& jobs, std::vector<std::size_t> pending,
           std::vector<std::optional<TaskRecord>>& records, const Table1Options& options,
           const ResultStore& store, std::ostream& progress)
-      : jobs_(jobs), pending_(std::move(pending)), records_(records), options_(options),
-        store_(store), progress_(progress) {}
+      : jobs_(jobs),
+        pending_(std::move(pending)),
+        records_(records),
+        options_(options),
+        store_(store),
+        progress_(progress) {}
 
   /// Runs every pending job on `threads` threads; returns how many finished. Throws the first
   /// error a job raised.

@@ -160,8 +160,7 @@ std::string referenceCells(const MapContext& mc, const std::string& id,
   if (const auto p = paperTable1(mc.spec->authors_index, id))
     paper = fmt(p->success_pct, 0) + "% / " + fmt(p->length_m) + " / " + fmt(p->time_s);
   const std::string other = std::string(m.authors_tag) == "sr" ? "trav" : "sr";
-  if (const auto a =
-          authorsFigures(authors_dir, mc.spec->authors_index, m.authors_tag, other, 100))
+  if (const auto a = authorsFigures(authors_dir, mc.spec->authors_index, m.authors_tag, other, 100))
     authors = std::to_string(a->solved) + "/" + std::to_string(a->total) + " / " +
               fmt(a->length_own) + " / " + fmt(a->time_own) + " / " + fmt(a->control_ms, 1);
   return paper + " | " + authors;
@@ -192,8 +191,8 @@ std::string tableRow(const MapContext& mc, const std::string& id,
   }
   std::ostringstream md;
   md << "| " << mc.spec->label << " | " << id << " | " << ok << "/" << n << " | " << safe << "/"
-     << n << " | " << timeout << "/" << stuck << "/" << collision << " | " << fmt(mean(lb))
-     << " | " << fmt(mean(tb)) << " | " << fmt(mean(lo)) << " | " << fmt(mean(to)) << " | "
+     << n << " | " << timeout << "/" << stuck << "/" << collision << " | " << fmt(mean(lb)) << " | "
+     << fmt(mean(tb)) << " | " << fmt(mean(lo)) << " | " << fmt(mean(to)) << " | "
      << fmt(mean(ct) * 1e3, 3) << " | " << fmt(percentile(ct, 0.95) * 1e3, 3) << " | "
      << referenceCells(mc, id, authors_dir) << " |\n";
   return md.str();
@@ -229,11 +228,13 @@ std::string writeReport(const ReportInput& in, const RunInfo& info) {
       if (!r->reached()) both.erase(r->task);
     for (const std::string& id : *in.method_ids)
       md += tableRow(*mc, id, of_map, both, o.authors_data_dir);
-    if (o.figures) writeFigure(*mc, of_map, *in.method_ids, o.output_dir + "/" + mc->spec->id + ".png");
+    if (o.figures)
+      writeFigure(*mc, of_map, *in.method_ids, o.output_dir + "/" + mc->spec->id + ".png");
   }
-  md += "\nFiles: `tasks.csv` (one row per task: status, safety, length, time, control time), "
-        "`config/<method>.yaml` (resolved presets), `<map>.png` (trajectories over the "
-        "elevation map, failed runs dashed; violet = untraversable).\n";
+  md +=
+      "\nFiles: `tasks.csv` (one row per task: status, safety, length, time, control time), "
+      "`config/<method>.yaml` (resolved presets), `<map>.png` (trajectories over the "
+      "elevation map, failed runs dashed; violet = untraversable).\n";
   writeFileAtomically(o.output_dir + "/table1.md", md);
   return md;
 }

@@ -33,8 +33,8 @@ const Spec& findSpec(const std::vector<Spec>& specs, const std::string& id, cons
     if (id == s.id) return s;
   std::string valid;
   for (const Spec& s : specs) valid += std::string(valid.empty() ? "" : ", ") + s.id;
-  throwInputError("bench table1", option, std::string("unknown ") + what + " id (valid: " + valid +
-                                              ")", id);
+  throwInputError("bench table1", option,
+                  std::string("unknown ") + what + " id (valid: " + valid + ")", id);
 }
 
 }  // namespace

@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "terranav/planners/local/mppi.hpp"
 #include "terranav/costs/terrain_cost_model.hpp"
 #include "terranav/costs/trajectory_cost.hpp"
-#include "terranav/terrain/scenario.hpp"
+#include "terranav/planners/local/mppi.hpp"
 #include "terranav/robot/pose_validity.hpp"
+#include "terranav/terrain/scenario.hpp"
 #include "terranav/terrain/terrain_analysis.hpp"
 #include "terranav/viz/figure.hpp"
 

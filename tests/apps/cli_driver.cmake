@@ -449,8 +449,10 @@ elseif(CASE STREQUAL "map")
   file(READ "${WORK_DIR}/fused.asc" asc)
   expect_contains("${asc}" "fused.asc" "ncols" "NODATA_value")
   file(READ "${WORK_DIR}/fused.md" md)
-  expect_contains("${md}" "fused.md" "- command: `terranav map tasks.yaml --task 0 --scans 4 --camera-height 1"
-                  "- git revision:" "| known cells |")
+  # The provenance names every argument as given and the build of the binary.
+  expect_contains("${md}" "fused.md"
+                  "- command: `terranav map tasks.yaml --scans 4 --camera-height 1.0 -o fused.asc --png fused.png --summary fused.md`"
+                  "- built from: `" "| known cells |")
   # The same seed gives the same map.
   run(0 map tasks.yaml --scans 4 --camera-height 1.0 -o again.asc)
   file(READ "${WORK_DIR}/again.asc" again)

@@ -60,6 +60,20 @@ TEST(Table1, SmallRunWritesResumesAndIgnoresThreadCount) {
   EXPECT_EQ(again.computed, 0);
   EXPECT_EQ(readFile((dir / "a" / "tasks.csv").string()), csv);
 
+  // Task 1's stored record under task 0's file name is not task 0's result: it runs again.
+  std::string task0, task1;
+  for (const auto& entry : fs::directory_iterator(dir / "a" / ".runs")) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("cone_SR_0_", 0) == 0) task0 = entry.path().string();
+    if (name.rfind("cone_SR_1_", 0) == 0) task1 = entry.path().string();
+  }
+  ASSERT_FALSE(task0.empty() || task1.empty());
+  fs::copy_file(task1, task0, fs::copy_options::overwrite_existing);
+  const Table1Summary mixed = runTable1(smallRun((dir / "a").string(), 2), progress);
+  EXPECT_EQ(mixed.resumed, 3);
+  EXPECT_EQ(mixed.computed, 1);
+  EXPECT_EQ(withoutTimes(readFile((dir / "a" / "tasks.csv").string())), withoutTimes(csv));
+
   const Table1Summary single = runTable1(smallRun((dir / "b").string(), 1), progress);
   EXPECT_EQ(single.computed, 4);
   EXPECT_EQ(withoutTimes(readFile((dir / "b" / "tasks.csv").string())), withoutTimes(csv));

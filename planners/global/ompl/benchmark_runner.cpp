@@ -88,8 +88,7 @@ void setEvents(ompl::tools::Benchmark& bench, og::SimpleSetup& ss,
 
 }  // namespace
 
-BenchmarkOutcome runOmplBenchmark(const TerrainPlanningContext& ctx,
-                                  const BenchmarkRequest& req) {
+BenchmarkOutcome runOmplBenchmark(const TerrainPlanningContext& ctx, const BenchmarkRequest& req) {
   const ObjectiveKind objective = parseObjective(req.objective, "bench ompl");
   auto si = makeSpaceInformation(ctx);
   og::SimpleSetup ss(si);
@@ -106,8 +105,8 @@ BenchmarkOutcome runOmplBenchmark(const TerrainPlanningContext& ctx,
   bench.addExperimentParameter("objective", "VARCHAR", req.objective);
   BenchmarkOutcome out;
   setEvents(bench, ss, ctx, req, out);
-  ompl::tools::Benchmark::Request request(req.time_limit_s, 4096.0,
-                                          static_cast<unsigned>(req.runs), 0.05,
+  ompl::tools::Benchmark::Request request(req.time_limit_s, 4096.0, static_cast<unsigned>(req.runs),
+                                          0.05,
                                           /*displayProgress=*/false, /*saveConsoleOutput=*/false,
                                           /*simplify=*/false);
   bench.benchmark(request);

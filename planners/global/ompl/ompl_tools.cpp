@@ -8,8 +8,7 @@
 namespace terranav {
 
 void setOmplLogLevel(OmplLogLevel level) {
-  ompl::msg::setLogLevel(level == OmplLogLevel::kWarn ? ompl::msg::LOG_WARN
-                                                      : ompl::msg::LOG_ERROR);
+  ompl::msg::setLogLevel(level == OmplLogLevel::kWarn ? ompl::msg::LOG_WARN : ompl::msg::LOG_ERROR);
 }
 
 const std::vector<std::string>& registeredPlannerNames() { return plannerNames(); }

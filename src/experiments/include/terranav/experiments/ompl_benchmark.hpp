@@ -28,9 +28,10 @@ namespace terranav {
 
 /// What to benchmark and where to write it.
 struct OmplBenchmarkOptions {
-  std::vector<std::string> scenarios;  ///< scenario or map files; empty = authors_map_1..3, sim_world
-  std::string authors_data;            ///< the authors' folder for "authors:" references
-  std::string source_dir = ".";        ///< repository root holding scenarios/
+  std::vector<std::string>
+      scenarios;                 ///< scenario or map files; empty = authors_map_1..3, sim_world
+  std::string authors_data;      ///< the authors' folder for "authors:" references
+  std::string source_dir = ".";  ///< repository root holding scenarios/
   std::string output_dir = "results/ompl";
   std::vector<std::string> planners;  ///< empty = every registered planner
   std::string objective = "terrain";

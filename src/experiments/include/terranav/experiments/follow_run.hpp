@@ -1,0 +1,27 @@
+#pragma once
+// One task of a scenario with an MPPI controller preset (`terranav follow`), printed and
+// rendered as a figure.
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace terranav {
+
+/// Which task to follow with which preset, and where to write the results.
+struct FollowRunOptions {
+  std::string input;
+  std::string authors_data;
+  std::string controller;
+  std::string source_dir;  ///< repository root holding scenarios/controllers/
+  std::string output;
+  std::string csv;
+  int task_id = 0;
+  std::uint64_t seed = 1;
+};
+
+/// Follows the task, prints the outcome on `out` and writes the figure (and CSV).
+void runFollow(const FollowRunOptions& options, std::ostream& out);
+
+}  // namespace terranav
