@@ -1,0 +1,91 @@
+#include "terranav/experiments/follow_run.hpp"
+
+#include <iomanip>
+#include <memory>
+#include <ostream>
+#include <string>
+
+#include "terranav/core/error.hpp"
+#include "terranav/costs/terrain_model.hpp"
+#include "terranav/costs/trajectory_cost.hpp"
+#include "terranav/experiments/input.hpp"
+#include "terranav/navigation/path_follower.hpp"
+#include "terranav/navigation/run_setup.hpp"
+#include "terranav/planners/local/controller_preset.hpp"
+#include "terranav/viz/map_figure.hpp"
+#include "terranav/viz/path_csv.hpp"
+
+namespace terranav {
+namespace {
+
+/// The preset: --controller (file or name), else the scenario's, else authors_sr.
+std::string resolvePreset(const FollowRunOptions& o, const Scenario& scenario) {
+  if (o.controller.empty() && !scenario.controller_file.empty()) return scenario.controller_file;
+  return controllerPresetPath(o.controller.empty() ? "authors_sr" : o.controller, o.source_dir,
+                              "follow", "--controller");
+}
+
+}  // namespace
+
+void runFollow(const FollowRunOptions& o, std::ostream& out) {
+  const Scenario scenario = loadInput(o.input, o.authors_data);
+  const NavTask* task = &findTask(scenario, o.input, o.task_id);
+  const ControllerPreset preset = loadControllerPreset(resolvePreset(o, scenario));
+  const ControllerSetup setup = resolveController(preset, scenario.robot);
+  const TerrainModel terrain(scenario.map, setup.terrain);
+  const TrajectoryCost cost(terrain.costModel());
+  MppiParams params = setup.mppi;
+  params.seed = o.seed;
+  MppiController controller(cost, params);
+  // Safety is judged with the scenario's robot and the paper's analysis, whatever the preset.
+  TerrainSetup safety_setup;
+  safety_setup.robot = scenario.robot;
+  const TerrainModel safety(scenario.map, safety_setup);
+  const FollowResult r = followTask(controller, safety.validity(), *task);
+  out << "robot: " << setup.terrain.describeRobot() << "\n";
+
+  double control_mean = 0;
+  for (double t : r.control_time_s) control_mean += t;
+  if (!r.control_time_s.empty()) control_mean /= static_cast<double>(r.control_time_s.size());
+  out << std::fixed << std::setprecision(3) << displayName(scenario, o.input) << " task "
+      << task->id << " with " << preset.name << ": " << toString(r.status)
+      << (r.reached ? (r.safe ? " (safe)"
+                              : " (unsafe poses: " + std::to_string(r.unsafe_poses) + ", first " +
+                                    r.first_fault + ")")
+                    : "")
+      << ", steps " << r.steps << ", sim time " << r.sim_time_s << " s, path length "
+      << r.path_length_m << " m, final distance " << r.final_distance_m
+      << " m, all-collision steps " << r.all_collision_steps << ", control time "
+      << control_mean * 1e3 << " ms/step\n";
+
+  const std::string png = o.output.empty() ? "follow_" + displayName(scenario, o.input) + "_task_" +
+                                                 std::to_string(task->id) + ".png"
+                                           : o.output;
+  viz::LayerFigureSpec spec;
+  spec.title = displayName(scenario, o.input) + ", task " + std::to_string(task->id) + ", " +
+               preset.name + ": " + toString(r.status);
+  spec.colour_bar_label = "elevation [m]";
+  viz::Figure figure = viz::elevationFigure(scenario.map, spec);
+  const viz::Rgba untraversable{0.35, 0.0, 0.45, 0.45};
+  figure.drawMask(safety.layers().traversable, 0, untraversable);
+  figure.addLegendEntry("untraversable", untraversable);
+  viz::LineStyle straight;
+  straight.colour = {0.2, 0.2, 0.2, 0.8};
+  straight.dashed = true;
+  straight.width_px = 1.5;
+  figure.drawPath({task->start, task->goal}, straight);
+  figure.addLegendEntry("start-goal line", straight);
+  viz::LineStyle traj;
+  traj.colour = {0.85, 0.1, 0.1, 1.0};
+  figure.drawPath(r.trajectory, traj);
+  figure.addLegendEntry("trajectory", traj);
+  viz::drawTasks(figure, {*task});
+  figure.writePng(png);
+  out << "wrote " << png << "\n";
+  if (!o.csv.empty()) {
+    viz::writePathCsv(r.trajectory, o.csv);
+    out << "wrote " << o.csv << "\n";
+  }
+}
+
+}  // namespace terranav
