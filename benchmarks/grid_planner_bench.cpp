@@ -20,7 +20,7 @@
 #include "benchmark_maps.hpp"
 
 #include "terranav/core/random.hpp"
-#include "terranav/planners/global/grid_planner.hpp"
+#include "terranav/planners/global/grid/grid_planner.hpp"
 #include "terranav/planners/global/terrain_planning.hpp"
 #include "terranav/terrain/map_io.hpp"
 #include "terranav/terrain/scenario.hpp"

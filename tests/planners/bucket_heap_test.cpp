@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "terranav/planners/global/bucket_heap.hpp"
+#include "terranav/planners/global/grid/bucket_heap.hpp"
 
 namespace terranav {
 namespace {

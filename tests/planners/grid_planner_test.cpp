@@ -11,9 +11,9 @@
 #include <gtest/gtest.h>
 
 #include "terranav/core/error.hpp"
-#include "terranav/planners/global/cost_grid.hpp"
-#include "terranav/planners/global/grid_planner.hpp"
-#include "terranav/planners/global/movingai.hpp"
+#include "terranav/planners/global/grid/cost_grid.hpp"
+#include "terranav/planners/global/grid/grid_planner.hpp"
+#include "terranav/planners/global/grid/movingai.hpp"
 
 namespace terranav {
 namespace {

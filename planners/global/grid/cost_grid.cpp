@@ -1,4 +1,4 @@
-#include "terranav/planners/global/cost_grid.hpp"
+#include "terranav/planners/global/grid/cost_grid.hpp"
 
 #include <algorithm>
 #include <cmath>

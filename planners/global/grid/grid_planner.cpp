@@ -1,4 +1,4 @@
-#include "terranav/planners/global/grid_planner.hpp"
+#include "terranav/planners/global/grid/grid_planner.hpp"
 
 #include <algorithm>
 #include <cmath>

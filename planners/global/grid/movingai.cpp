@@ -1,4 +1,4 @@
-#include "terranav/planners/global/movingai.hpp"
+#include "terranav/planners/global/grid/movingai.hpp"
 
 #include <fstream>
 #include <sstream>

@@ -3,7 +3,7 @@
 #include <limits>
 
 #include "terranav/costs/terrain_cost_model.hpp"
-#include "terranav/planners/global/cost_grid.hpp"
+#include "terranav/planners/global/grid/cost_grid.hpp"
 #include "terranav/robot/pose_validity.hpp"
 
 namespace terranav {

@@ -12,7 +12,7 @@
 
 #include "terranav/core/pose.hpp"
 #include "terranav/costs/cost_params.hpp"
-#include "terranav/planners/global/cost_grid.hpp"
+#include "terranav/planners/global/grid/cost_grid.hpp"
 #include "terranav/robot/pose_validity.hpp"
 #include "terranav/robot/robot_params.hpp"
 #include "terranav/terrain/elevation_map.hpp"

@@ -16,8 +16,8 @@
 
 #include <Eigen/Core>
 
-#include "terranav/planners/global/bucket_heap.hpp"
-#include "terranav/planners/global/cost_grid.hpp"
+#include "terranav/planners/global/grid/bucket_heap.hpp"
+#include "terranav/planners/global/grid/cost_grid.hpp"
 #include "terranav/planners/global/plan_status.hpp"
 
 namespace terranav {
