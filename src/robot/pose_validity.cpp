@@ -6,6 +6,7 @@
 
 #include "terranav/core/error.hpp"
 #include "terranav/robot/tip_over.hpp"
+#include "terranav/terrain/footprint_disk.hpp"
 
 namespace terranav {
 
@@ -60,8 +61,7 @@ PoseValidity::PoseValidity(const ElevationMap& map, const TerrainLayers& layers,
   const Eigen::MatrixXf blocked_distance = distanceToBlocked(ok, res);
   // Squared distances between cell centres are whole numbers of cells^2; the slack absorbs the
   // float rounding of the distance layer.
-  const double r_cells = robot_.footprint_radius_m / res * (1.0 + kDiskRadiusSlack);
-  const double r2_cells = r_cells * r_cells + 1e-3;
+  const double r2_cells = diskSquaredLimit(robot_.footprint_radius_m / res) + 1e-3;
 
   // Support-plane gradient by central differences over +-k cells (one-sided at the border).
   const int k = std::max(1, static_cast<int>(std::lround(robot_.footprint_radius_m / res)));

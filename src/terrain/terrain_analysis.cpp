@@ -16,26 +16,9 @@ namespace {
 constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Largest integer k >= 0 with k * k <= limit (limit >= 0), exact despite sqrt rounding, but at
-// most cap.
-int floorSqrt(double limit, int cap) {
-  if (std::sqrt(limit) >= cap) return cap;
-  int k = static_cast<int>(std::floor(std::sqrt(limit)));
-  while (k < cap && static_cast<double>(k + 1) * (k + 1) <= limit) ++k;
-  while (k > 0 && static_cast<double>(k) * k > limit) --k;
-  return k;
-}
-
-// Exact disk of cell centres: row offset dy (|dy| <= R) holds the offsets |dx| <= half[|dy|],
-// i.e. dx^2 + dy^2 <= (r / res)^2 (with kDiskRadiusSlack). half.size() == R + 1. Offsets are
-// capped at the map's larger size: a disk wider than the map is clipped to it anyway.
-std::vector<int> diskHalfWidths(double radius_cells, const GridGeometry& geometry) {
-  const int cap = std::max(geometry.size_x, geometry.size_y);
-  const double limit = radius_cells * radius_cells * (1.0 + kDiskRadiusSlack);
-  const int r = floorSqrt(limit, cap);
-  std::vector<int> half(r + 1);
-  for (int dy = 0; dy <= r; ++dy) half[dy] = floorSqrt(limit - static_cast<double>(dy) * dy, cap);
-  return half;
+// The footprint disk's half-widths, capped at the map's larger size.
+std::vector<int> mapDiskHalfWidths(const ElevationMap& map, const TerrainAnalysisParams& params) {
+  return diskHalfWidths(params.radiusCells(map.resolution()), std::max(map.sizeX(), map.sizeY()));
 }
 
 void requireLayerMatchesGeometry(const ElevationMap& map, const char* source) {
@@ -473,7 +456,7 @@ void computePlaneFitLayers(const ElevationMap& map, const TerrainAnalysisParams&
     return;
   }
 
-  const std::vector<int> half = diskHalfWidths(params.radiusCells(res), map.geometry());
+  const std::vector<int> half = mapDiskHalfWidths(map, params);
   const int r = static_cast<int>(half.size()) - 1;
   const bool has_unknown = summary.known < map.geometry().cellCount();
   const bool allow_unknown = params.unknown_is_traversable;
@@ -610,8 +593,7 @@ void computeStepHeightLayer(const ElevationMap& map, const TerrainAnalysisParams
   const int nx = map.sizeX();
   const int ny = map.sizeY();
   step_height_m.resize(nx, ny);
-  const std::vector<int> half =
-      diskHalfWidths(params.radiusCells(map.resolution()), map.geometry());
+  const std::vector<int> half = mapDiskHalfWidths(map, params);
   const int r = static_cast<int>(half.size()) - 1;
   const int widths = half[0] + 1;  // half-widths 0..half[0] (half[0] = r)
   const float lowest = -std::numeric_limits<float>::infinity();
@@ -793,27 +775,16 @@ PlaneFit referencePlaneFit(const ElevationMap& map, const Eigen::Vector2d& cente
   if (!(std::isfinite(radius_m) && radius_m > 0.0) || map.sizeX() == 0 || map.sizeY() == 0)
     return fit;
   const GridGeometry& geo = map.geometry();
-  const double limit = radius_m * radius_m * (1.0 + kDiskRadiusSlack);
-  // Bounding box of the disk in cells, clipped to the map.
-  const Eigen::Vector2d q0 = (center - geo.origin) / geo.resolution;
-  const double rc = radius_m / geo.resolution;
-  const int x0 = std::max(0, static_cast<int>(std::floor(q0.x() - rc - 1.0)));
-  const int x1 = std::min(geo.size_x - 1, static_cast<int>(std::ceil(q0.x() + rc + 1.0)));
-  const int y0 = std::max(0, static_cast<int>(std::floor(q0.y() - rc - 1.0)));
-  const int y1 = std::min(geo.size_y - 1, static_cast<int>(std::ceil(q0.y() + rc + 1.0)));
-
   // The points of B_r: (x, y) relative to the centre, z the cell's elevation.
   std::vector<Eigen::Vector3d> points;
-  for (int iy = y0; iy <= y1; ++iy)
-    for (int ix = x0; ix <= x1; ++ix) {
-      const Eigen::Vector2d d = geo.cellCenter({ix, iy}) - center;
-      if (d.squaredNorm() > limit) continue;
-      if (!map.isKnown(ix, iy)) {
-        if (!allow_unknown) return fit;
-        continue;
-      }
-      points.emplace_back(d.x(), d.y(), map.at(ix, iy));
+  for (const CellIndex& cell : diskCells(geo, center, radius_m)) {
+    if (!map.isKnown(cell.ix, cell.iy)) {
+      if (!allow_unknown) return fit;
+      continue;
     }
+    const Eigen::Vector2d d = geo.cellCenter(cell) - center;
+    points.emplace_back(d.x(), d.y(), map.at(cell.ix, cell.iy));
+  }
   fit.point_count = static_cast<int>(points.size());
   if (points.size() < 3) return fit;
 

@@ -1,7 +1,7 @@
 #pragma once
 // The robot's footprint on the grid: the disk of cells evaluated for terrain limits, and the
-// chassis rectangle. A cell belongs to a disk of radius r around p when its centre lies within
-// r of p (closed disk, with kDiskRadiusSlack as in the terrain analysis).
+// chassis rectangle. The disk is the terrain analysis' footprint disk
+// (terranav/terrain/footprint_disk.hpp): the cells whose centres lie within r of p.
 
 #include <array>
 #include <vector>

@@ -15,12 +15,9 @@
 
 #include "terranav/core/grid_geometry.hpp"
 #include "terranav/terrain/elevation_map.hpp"
+#include "terranav/terrain/footprint_disk.hpp"
 
 namespace terranav {
-
-/// Relative slack on the disk radius, so a cell centre at exactly r (e.g. 6 cells for r = 0.3 m
-/// at 5 cm, where 0.3 / 0.05 rounds below 6 in floating point) belongs to the disk.
-constexpr double kDiskRadiusSlack = 1e-9;
 
 /// Parameters of the terrain analysis; validate() throws InputError for impossible values.
 struct TerrainAnalysisParams {
