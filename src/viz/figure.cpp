@@ -12,16 +12,13 @@
 #include <cairo.h>
 
 #include "cairo_support.hpp"
+#include "figure_impl.hpp"
 #include "terranav/core/atomic_file.hpp"
 #include "terranav/core/error.hpp"
 
 namespace terranav::viz {
 
 namespace {
-
-constexpr double kBaseWidth = 900.0;  // sizes in the styles are given for this width
-const Rgba kUnknownGrey{0.86, 0.86, 0.86, 1.0};
-const Rgba kInk{0.10, 0.10, 0.10, 1.0};
 
 std::uint32_t packPremultiplied(const Rgba& c) {
   auto channel = [&](double v) {
@@ -30,14 +27,6 @@ std::uint32_t packPremultiplied(const Rgba& c) {
   const auto a = static_cast<std::uint32_t>(std::lround(std::clamp(c.a, 0.0, 1.0) * 255.0));
   return (a << 24) | (channel(c.r) << 16) | (channel(c.g) << 8) | channel(c.b);
 }
-
-struct LegendEntry {
-  enum class Kind { kLine, kMarker, kPatch } kind;
-  std::string label;
-  LineStyle line;
-  MarkerStyle marker;
-  Rgba patch;
-};
 
 // Paints a premultiplied ARGB32 cell image (column ix, row = size_y - 1 - iy) into the plot area.
 void paintCells(cairo_t* cr, cairo_surface_t* cells, const PixelRect& plot, int size_x, int size_y,
@@ -56,269 +45,6 @@ void paintCells(cairo_t* cr, cairo_surface_t* cells, const PixelRect& plot, int 
 }
 
 }  // namespace
-
-struct Figure::Impl {
-  GridGeometry geometry;
-  FigureOptions options;
-  double scale = 1.0;
-  int width = 0;
-  int height = 0;
-  PixelRect plot;
-  cairo_surface_t* surface = nullptr;
-  cairo_t* cr = nullptr;
-  std::vector<LegendEntry> legend;
-  bool legend_drawn = false;
-  // What the legend should not cover: drawn markers (weighty: a hidden marker loses
-  // information) and points along polylines, in pixels.
-  struct Occupied {
-    Eigen::Vector2d p;
-    double radius;
-    long weight;
-  };
-  std::vector<Occupied> occupied;
-
-  ~Impl() {
-    if (cr) cairo_destroy(cr);
-    if (surface) cairo_surface_destroy(surface);
-  }
-
-  double px(double base) const { return base * scale; }
-
-  Pen pen() const { return {cr, scale}; }
-  void font(double size_base, bool bold = false) { pen().font(size_base, bold); }
-  void text(const std::string& s, double x, double y, double ax, double ay, double angle = 0.0) {
-    pen().text(s, x, y, ax, ay, angle);
-  }
-  double textWidth(const std::string& s) { return pen().textWidth(s); }
-
-  void markerPath(double x, double y, const MarkerStyle& style) {
-    const double r = px(style.radius_px);
-    cairo_new_path(cr);
-    switch (style.shape) {
-      case MarkerShape::kCircle:
-        cairo_arc(cr, x, y, r, 0.0, 2.0 * M_PI);
-        break;
-      case MarkerShape::kSquare:
-        cairo_rectangle(cr, x - r * 0.85, y - r * 0.85, 1.7 * r, 1.7 * r);
-        break;
-      case MarkerShape::kTriangle:
-        cairo_move_to(cr, x, y - r);
-        cairo_line_to(cr, x + 0.87 * r, y + 0.5 * r);
-        cairo_line_to(cr, x - 0.87 * r, y + 0.5 * r);
-        cairo_close_path(cr);
-        break;
-      case MarkerShape::kCross:
-        cairo_move_to(cr, x - r, y - r);
-        cairo_line_to(cr, x + r, y + r);
-        cairo_move_to(cr, x + r, y - r);
-        cairo_line_to(cr, x - r, y + r);
-        break;
-    }
-  }
-
-  void drawMarkerAt(double x, double y, const MarkerStyle& style) {
-    markerPath(x, y, style);
-    if (style.shape == MarkerShape::kCross) {
-      setColour(cr, style.fill);
-      cairo_set_line_width(cr, px(std::max(style.edge_width_px, 2.0)));
-      cairo_stroke(cr);
-      return;
-    }
-    setColour(cr, style.fill);
-    cairo_fill_preserve(cr);
-    setColour(cr, style.edge);
-    cairo_set_line_width(cr, px(style.edge_width_px));
-    cairo_stroke(cr);
-  }
-
-  void lineStyle(const LineStyle& style) {
-    setColour(cr, style.colour);
-    cairo_set_line_width(cr, px(style.width_px));
-    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-    if (style.dashed) {
-      const double dashes[] = {px(3.0 * style.width_px), px(2.0 * style.width_px)};
-      cairo_set_dash(cr, dashes, 2, 0.0);
-    } else {
-      cairo_set_dash(cr, nullptr, 0, 0.0);
-    }
-  }
-
-  void drawLegend() {
-    if (legend.empty() || legend_drawn) return;
-    legend_drawn = true;
-    font(13.0);
-    const double row = px(22.0);
-    const double symbol_w = px(30.0);
-    const double pad = px(8.0);
-    double label_w = 0.0;
-    for (const auto& e : legend) label_w = std::max(label_w, textWidth(e.label));
-    const double box_w = pad + symbol_w + pad + label_w + pad;
-    const double box_h = pad + row * legend.size() + pad * 0.5;
-    // Candidate places inside the plot, in order of preference: the corners, then the middles
-    // of the edges, then the centre; the first that covers the least wins.
-    const double inset = px(8.0);
-    const double xs[] = {plot.x0 + plot.width - box_w - inset, plot.x0 + inset,
-                         plot.x0 + (plot.width - box_w) / 2};
-    const double ys[] = {plot.y0 + inset, plot.y0 + plot.height - box_h - inset,
-                         plot.y0 + (plot.height - box_h) / 2};
-    const int order[][2] = {{0, 0}, {1, 0}, {0, 1}, {1, 1}, {2, 0}, {2, 1}, {0, 2}, {1, 2}, {2, 2}};
-    double x0 = xs[0];
-    double y0 = ys[0];
-    long best = -1;
-    const double margin = px(4.0);
-    for (const auto& o : order) {
-      const double cx = xs[o[0]];
-      const double cy = ys[o[1]];
-      long cost = 0;
-      for (const auto& item : occupied) {
-        const double r = item.radius + margin;
-        if (item.p.x() > cx - r && item.p.x() < cx + box_w + r && item.p.y() > cy - r &&
-            item.p.y() < cy + box_h + r) {
-          cost += item.weight;
-        }
-      }
-      if (best < 0 || cost < best) {
-        best = cost;
-        x0 = cx;
-        y0 = cy;
-      }
-    }
-    cairo_save(cr);
-    cairo_rectangle(cr, x0, y0, box_w, box_h);
-    cairo_set_source_rgba(cr, 1.0, 1.0, 1.0, 0.85);
-    cairo_fill_preserve(cr);
-    cairo_set_source_rgba(cr, 0.4, 0.4, 0.4, 1.0);
-    cairo_set_line_width(cr, px(1.0));
-    cairo_set_dash(cr, nullptr, 0, 0.0);
-    cairo_stroke(cr);
-    for (std::size_t i = 0; i < legend.size(); ++i) {
-      const auto& e = legend[i];
-      const double cy = y0 + pad + row * (i + 0.5);
-      const double sx = x0 + pad;
-      switch (e.kind) {
-        case LegendEntry::Kind::kLine:
-          lineStyle(e.line);
-          cairo_move_to(cr, sx, cy);
-          cairo_line_to(cr, sx + symbol_w, cy);
-          cairo_stroke(cr);
-          cairo_set_dash(cr, nullptr, 0, 0.0);
-          break;
-        case LegendEntry::Kind::kMarker: {
-          MarkerStyle m = e.marker;
-          m.radius_px = std::min(m.radius_px, 7.0);
-          drawMarkerAt(sx + symbol_w / 2, cy, m);
-          break;
-        }
-        case LegendEntry::Kind::kPatch:
-          cairo_rectangle(cr, sx + px(4.0), cy - px(7.0), symbol_w - px(8.0), px(14.0));
-          setColour(cr, e.patch);
-          cairo_fill_preserve(cr);
-          cairo_set_source_rgba(cr, 0.3, 0.3, 0.3, 1.0);
-          cairo_set_line_width(cr, px(0.8));
-          cairo_stroke(cr);
-          break;
-      }
-      setColour(cr, kInk);
-      font(13.0);
-      text(e.label, sx + symbol_w + pad, cy, 0.0, 0.5);
-    }
-    cairo_restore(cr);
-  }
-};
-
-ValueRange finiteRange(const Eigen::MatrixXf& layer) {
-  double lo = std::numeric_limits<double>::infinity();
-  double hi = -lo;
-  for (Eigen::Index i = 0; i < layer.size(); ++i) {
-    const double v = layer.data()[i];
-    if (!std::isfinite(v)) continue;
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
-  if (!(lo <= hi)) return {0.0, 1.0};
-  return {lo, hi};
-}
-
-std::vector<double> niceTicks(double min, double max, int target_count) {
-  std::vector<double> ticks;
-  if (!(max > min) || !std::isfinite(min) || !std::isfinite(max) || target_count < 1) {
-    if (std::isfinite(min)) ticks.push_back(min);
-    return ticks;
-  }
-  const double raw = (max - min) / target_count;
-  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-  const double norm = raw / magnitude;
-  const double step = (norm < 1.5 ? 1.0 : norm < 3.0 ? 2.0 : norm < 7.0 ? 5.0 : 10.0) * magnitude;
-  const double eps = step * 1e-6;
-  for (double k = std::ceil((min - eps) / step); k * step <= max + eps; k += 1.0) {
-    const double v = k * step;
-    ticks.push_back(std::abs(v) < eps ? 0.0 : v);
-  }
-  return ticks;
-}
-
-std::string formatTick(double value, double step) {
-  int decimals = 0;
-  if (step > 0.0 && std::isfinite(step)) {
-    decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
-    // Steps such as 0.25 need one more decimal than their leading digit.
-    auto scaled = [&](int d) { return step * std::pow(10.0, d); };
-    while (decimals < 6 && std::abs(scaled(decimals) - std::round(scaled(decimals))) > 1e-6) {
-      ++decimals;
-    }
-  }
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", std::min(decimals, 6), value);
-  std::string s = buffer;
-  if (s == "-0" || s.rfind("-0.", 0) == 0) {
-    // Print "-0.0" style zeros as plain zeros.
-    bool all_zero = s.find_first_not_of("-0.") == std::string::npos;
-    if (all_zero) s.erase(0, 1);
-  }
-  return s;
-}
-
-Eigen::MatrixXf reliefShading(const Eigen::MatrixXf& z, double resolution,
-                              const HillshadeParams& params) {
-  const Eigen::Index nx = z.rows();
-  const Eigen::Index ny = z.cols();
-  Eigen::MatrixXf relief(nx, ny);
-  const double az = params.azimuth_deg * M_PI / 180.0;
-  const double alt = params.altitude_deg * M_PI / 180.0;
-  // Unit vector towards the light: azimuth clockwise from north (+y), so east (+x) = sin(az).
-  const double lx = std::cos(alt) * std::sin(az);
-  const double ly = std::cos(alt) * std::cos(az);
-  const double lz = std::sin(alt);
-  auto known = [&](Eigen::Index ix, Eigen::Index iy) {
-    return ix >= 0 && iy >= 0 && ix < nx && iy < ny && std::isfinite(z(ix, iy));
-  };
-  // Central difference, one-sided when a neighbour is missing, zero when both are.
-  auto derivative = [&](Eigen::Index ix, Eigen::Index iy, Eigen::Index dx, Eigen::Index dy) {
-    const bool fwd = known(ix + dx, iy + dy);
-    const bool back = known(ix - dx, iy - dy);
-    if (fwd && back) return (z(ix + dx, iy + dy) - z(ix - dx, iy - dy)) / (2.0 * resolution);
-    if (fwd) return (z(ix + dx, iy + dy) - z(ix, iy)) / resolution;
-    if (back) return (z(ix, iy) - z(ix - dx, iy - dy)) / resolution;
-    return 0.0;
-  };
-  for (Eigen::Index iy = 0; iy < ny; ++iy) {
-    for (Eigen::Index ix = 0; ix < nx; ++ix) {
-      if (!known(ix, iy)) {
-        relief(ix, iy) = std::numeric_limits<float>::quiet_NaN();
-        continue;
-      }
-      const double gx = params.z_factor * derivative(ix, iy, 1, 0);
-      const double gy = params.z_factor * derivative(ix, iy, 0, 1);
-      // Normal of z = f(x, y) is (-gx, -gy, 1) / |.|; Lambert: shade = max(0, n . l).
-      const double shade =
-          std::max(0.0, (-gx * lx - gy * ly + lz) / std::sqrt(gx * gx + gy * gy + 1.0));
-      const double factor = 1.0 + params.strength * (shade / lz - 1.0);
-      relief(ix, iy) = static_cast<float>(std::clamp(factor, 0.0, 1.0 / lz));
-    }
-  }
-  return relief;
-}
 
 Figure::Figure(const GridGeometry& geometry, const FigureOptions& options)
     : impl_(std::make_unique<Impl>()) {
@@ -656,46 +382,6 @@ void Figure::write(const std::string& path) {
   } else {
     throwInputError(path, "output", "unknown figure format; expected .png, .svg or .pdf", ext);
   }
-}
-
-Rgba RasterImage::pixel(int x, int y) const {
-  const std::size_t i = (static_cast<std::size_t>(y) * width + x) * 4;
-  return {rgba[i] / 255.0, rgba[i + 1] / 255.0, rgba[i + 2] / 255.0, rgba[i + 3] / 255.0};
-}
-
-RasterImage readPng(const std::string& path) {
-  cairo_surface_t* s = cairo_image_surface_create_from_png(path.c_str());
-  const cairo_status_t status = cairo_surface_status(s);
-  if (status != CAIRO_STATUS_SUCCESS) {
-    cairo_surface_destroy(s);
-    throwInputError(path, "png", "cannot read PNG", cairo_status_to_string(status));
-  }
-  cairo_surface_flush(s);
-  RasterImage image;
-  image.width = cairo_image_surface_get_width(s);
-  image.height = cairo_image_surface_get_height(s);
-  image.rgba.resize(static_cast<std::size_t>(image.width) * image.height * 4);
-  const cairo_format_t format = cairo_image_surface_get_format(s);
-  const unsigned char* data = cairo_image_surface_get_data(s);
-  const int stride = cairo_image_surface_get_stride(s);
-  for (int y = 0; y < image.height; ++y) {
-    const auto* row = reinterpret_cast<const std::uint32_t*>(data + static_cast<long>(y) * stride);
-    for (int x = 0; x < image.width; ++x) {
-      const std::uint32_t p = row[x];
-      const std::uint32_t a = format == CAIRO_FORMAT_RGB24 ? 255u : (p >> 24) & 0xffu;
-      auto un = [a](std::uint32_t c) {  // undo premultiplication
-        return static_cast<std::uint8_t>(
-            a == 0 ? 0 : std::min<std::uint32_t>(255, (c * 255 + a / 2) / a));
-      };
-      const std::size_t i = (static_cast<std::size_t>(y) * image.width + x) * 4;
-      image.rgba[i] = un((p >> 16) & 0xffu);
-      image.rgba[i + 1] = un((p >> 8) & 0xffu);
-      image.rgba[i + 2] = un(p & 0xffu);
-      image.rgba[i + 3] = static_cast<std::uint8_t>(a);
-    }
-  }
-  cairo_surface_destroy(s);
-  return image;
 }
 
 }  // namespace terranav::viz
