@@ -70,16 +70,14 @@ void writeGrid(const Eigen::MatrixXf& layer, const GridGeometry& geometry,
   writeFileAtomically(path, out);
 }
 
-}  // namespace
+using Header = std::map<std::string, double>;
 
-ElevationMap loadAsciiGrid(const std::string& path) {
-  const std::string text = readFile(path);
-  const std::vector<Line> lines = splitLines(text);
+// The header: lines whose first token starts with a letter, from lines[next] on; next ends at
+// the first data line.
+Header readHeader(const std::string& path, const std::vector<Line>& lines, std::size_t& next) {
   static const char* const kKeys[] = {"ncols",     "nrows",     "xllcorner", "xllcenter",
                                       "yllcorner", "yllcenter", "cellsize",  "nodata_value"};
-  std::map<std::string, double> header;
-  std::size_t next = 0;
-  // Header: lines whose first token starts with a letter.
+  Header header;
   for (; next < lines.size(); ++next) {
     const auto tokens = io::splitWhitespace(lines[next].text);
     if (tokens.empty()) continue;
@@ -101,6 +99,11 @@ ElevationMap loadAsciiGrid(const std::string& path) {
       throwInputError(path, lineKey(lines[next].number), "header key given twice",
                       std::string(tokens[0]));
   }
+  return header;
+}
+
+// The grid geometry the header describes, checked.
+GridGeometry headerGeometry(const std::string& path, Header& header) {
   for (const char* key : {"ncols", "nrows", "cellsize"})
     TERRANAV_REQUIRE(header.count(key), path, "header", std::string("missing key ") + key, "");
   const auto exactlyOne = [&](const char* a, const char* b) {
@@ -126,9 +129,14 @@ ElevationMap loadAsciiGrid(const std::string& path) {
       header.count("xllcorner") ? header["xllcorner"] : header["xllcenter"] - 0.5 * cellsize;
   geometry.origin.y() =
       header.count("yllcorner") ? header["yllcorner"] : header["yllcenter"] - 0.5 * cellsize;
+  return geometry;
+}
+
+// The data rows from lines[next] on, north row first; NODATA_value becomes NaN.
+Eigen::MatrixXf readRows(const std::string& path, const std::vector<Line>& lines, std::size_t next,
+                         const GridGeometry& geometry, Header& header) {
   const bool has_no_data = header.count("nodata_value") > 0;
   const float no_data = has_no_data ? static_cast<float>(header["nodata_value"]) : 0.0f;
-
   Eigen::MatrixXf elevation(geometry.size_x, geometry.size_y);
   int row = 0;
   for (; next < lines.size(); ++next) {
@@ -159,7 +167,18 @@ ElevationMap loadAsciiGrid(const std::string& path) {
                    "file ends after " + std::to_string(row) + " data rows but nrows is " +
                        std::to_string(geometry.size_y),
                    std::to_string(row));
-  return ElevationMap(geometry, std::move(elevation));
+  return elevation;
+}
+
+}  // namespace
+
+ElevationMap loadAsciiGrid(const std::string& path) {
+  const std::string text = readFile(path);
+  const std::vector<Line> lines = splitLines(text);
+  std::size_t next = 0;
+  Header header = readHeader(path, lines, next);
+  const GridGeometry geometry = headerGeometry(path, header);
+  return ElevationMap(geometry, readRows(path, lines, next, geometry, header));
 }
 
 void saveAsciiGrid(const ElevationMap& map, const std::string& path) {

@@ -92,6 +92,44 @@ double exactStep(double value) {
   return 1e-6;
 }
 
+// Axis labels: reference lines first, each in the first row where it overlaps no other; tick
+// labels in row 0 where they overlap no reference label.
+void placeAxisLabels(const BarChartSpec& spec, const Pen& pen, Plan& plan) {
+  const double lo = plan.layout.axis.min;
+  const double span = plan.layout.axis.max - lo;
+  const double hi = plan.layout.axis.max;
+  const double left = plan.layout.plot.x0;
+  const double plot_w = plan.layout.plot.width;
+  const auto xOf = [&](double v) { return left + (v - lo) / span * plot_w; };
+  plan.ticks = niceTicks(lo, hi, kTickTarget);
+  plan.tick_step = plan.ticks.size() > 1 ? plan.ticks[1] - plan.ticks[0] : span;
+  const double pad = pen.px(5.0);
+  pen.font(kNoteFont, true);
+  for (double v : spec.reference_lines) {
+    if (v < lo || v > hi) continue;
+    ReferenceLabel r{v, formatTick(v, std::min(plan.tick_step, exactStep(v))), 0, 0, 0};
+    const double w = pen.textWidth(r.text);
+    r.x0 = xOf(v) - w / 2;
+    r.x1 = xOf(v) + w / 2;
+    const auto clash = [&](const ReferenceLabel& o) {
+      return o.row == r.row && r.x0 < o.x1 + pad && o.x0 < r.x1 + pad;
+    };
+    while (std::any_of(plan.references.begin(), plan.references.end(), clash)) ++r.row;
+    plan.label_rows = std::max(plan.label_rows, r.row + 1);
+    plan.references.push_back(r);
+  }
+  pen.font(kLabelFont);
+  for (double v : plan.ticks) {
+    const double w = pen.textWidth(formatTick(v, plan.tick_step));
+    const double x0 = xOf(v) - w / 2;
+    const double x1 = xOf(v) + w / 2;
+    bool free = true;
+    for (const ReferenceLabel& r : plan.references)
+      free = free && !(r.row == 0 && x0 < r.x1 + pad && r.x0 < x1 + pad);
+    plan.tick_label_shown.push_back(free);
+  }
+}
+
 Plan makePlan(const BarChartSpec& spec, cairo_t* measure) {
   validate(spec);
   Plan plan;
@@ -146,36 +184,7 @@ Plan makePlan(const BarChartSpec& spec, cairo_t* measure) {
     plan.note_inside.push_back(inside);
   }
 
-  // Axis labels: reference lines first, each in the first row where it overlaps no other; tick
-  // labels in row 0 where they overlap no reference label.
-  const auto xOf = [&](double v) { return left + (v - lo) / span * plot_w; };
-  plan.ticks = niceTicks(lo, hi, kTickTarget);
-  plan.tick_step = plan.ticks.size() > 1 ? plan.ticks[1] - plan.ticks[0] : span;
-  const double pad = pen.px(5.0);
-  pen.font(kNoteFont, true);
-  for (double v : spec.reference_lines) {
-    if (v < lo || v > hi) continue;
-    ReferenceLabel r{v, formatTick(v, std::min(plan.tick_step, exactStep(v))), 0, 0, 0};
-    const double w = pen.textWidth(r.text);
-    r.x0 = xOf(v) - w / 2;
-    r.x1 = xOf(v) + w / 2;
-    const auto clash = [&](const ReferenceLabel& o) {
-      return o.row == r.row && r.x0 < o.x1 + pad && o.x0 < r.x1 + pad;
-    };
-    while (std::any_of(plan.references.begin(), plan.references.end(), clash)) ++r.row;
-    plan.label_rows = std::max(plan.label_rows, r.row + 1);
-    plan.references.push_back(r);
-  }
-  pen.font(kLabelFont);
-  for (double v : plan.ticks) {
-    const double w = pen.textWidth(formatTick(v, plan.tick_step));
-    const double x0 = xOf(v) - w / 2;
-    const double x1 = xOf(v) + w / 2;
-    bool free = true;
-    for (const ReferenceLabel& r : plan.references)
-      free = free && !(r.row == 0 && x0 < r.x1 + pad && r.x0 < x1 + pad);
-    plan.tick_label_shown.push_back(free);
-  }
+  placeAxisLabels(spec, pen, plan);
   const double bottom = pen.px(14.0) + pen.px(19.0) * plan.label_rows + pen.px(34.0);
   layout.height = static_cast<int>(std::ceil(plan.top + plot_h + bottom));
   return plan;
@@ -194,6 +203,54 @@ Plan makePlan(const BarChartSpec& spec) {
     }
   } release{cr, scratch};
   return makePlan(spec, cr);
+}
+
+// Text: row labels, notes, tick and reference labels, the axis label, the title.
+void drawText(const BarChartSpec& spec, const Plan& plan, const Pen& pen, cairo_t* cr) {
+  const BarChartLayout& layout = plan.layout;
+  const PixelRect& plot = layout.plot;
+  const double lo = layout.axis.min;
+  const double hi = layout.axis.max;
+  const double plot_bottom = plot.y0 + plot.height;
+  const auto xOf = [&](double v) { return plot.x0 + (v - lo) / (hi - lo) * plot.width; };
+  const double tick = pen.px(5.0);
+  pen.font(kLabelFont);
+  for (std::size_t i = 0; i < spec.rows.size(); ++i)
+    pen.text(spec.rows[i].label, plot.x0 - pen.px(10.0), layout.centre_y[i], 1.0, 0.5);
+  const double label_top = plot_bottom + tick + pen.px(6.0);
+  for (std::size_t i = 0; i < plan.ticks.size(); ++i)
+    if (plan.tick_label_shown[i])
+      pen.text(formatTick(plan.ticks[i], plan.tick_step), xOf(plan.ticks[i]), label_top, 0.5, 0.0);
+  pen.font(kNoteFont);
+  for (std::size_t i = 0; i < spec.rows.size(); ++i) {
+    if (!plan.note_inside[i]) {
+      // The row's background behind the note, so reference and grid lines do not cross it.
+      Rgba background = i % 2 ? kStripe : Rgba{1.0, 1.0, 1.0, 1.0};
+      background.a = 0.85;
+      pen.colour(background);
+      cairo_rectangle(cr, plan.note_x[i] - pen.px(2.0), layout.centre_y[i] - pen.px(8.0),
+                      pen.textWidth(spec.rows[i].note) + pen.px(4.0), pen.px(16.0));
+      cairo_fill(cr);
+    }
+    pen.colour(plan.note_inside[i] ? Rgba{1.0, 1.0, 1.0, 1.0} : kNoteInk);
+    pen.text(spec.rows[i].note, plan.note_x[i], layout.centre_y[i], 0.0, 0.5);
+  }
+  pen.font(kNoteFont, true);
+  pen.colour(kReference);
+  for (const ReferenceLabel& r : plan.references)
+    pen.text(r.text, xOf(r.value), label_top + pen.px(19.0) * r.row, 0.5, 0.0);
+  pen.colour(kInk);
+  pen.font(kAxisFont);
+  pen.text(spec.value_label, plot.x0 + plot.width / 2,
+           label_top + pen.px(19.0) * plan.label_rows + pen.px(8.0), 0.5, 0.0);
+  if (!spec.title.empty()) {
+    // Centred on the figure; a title wider than the figure is set smaller until it fits.
+    pen.font(kTitleFont, true);
+    const double room = layout.width - pen.px(20.0);
+    const double w = pen.textWidth(spec.title);
+    if (w > room) cairo_set_font_size(cr, pen.px(kTitleFont) * room / w);
+    pen.text(spec.title, layout.width / 2.0, plot.y0 - pen.px(18.0), 0.5, 1.0);
+  }
 }
 
 void draw(const BarChartSpec& spec, const Plan& plan, cairo_t* cr) {
@@ -266,44 +323,7 @@ void draw(const BarChartSpec& spec, const Plan& plan, cairo_t* cr) {
   }
   cairo_stroke(cr);
 
-  // Text: row labels, notes, tick and reference labels, the axis label, the title.
-  pen.font(kLabelFont);
-  for (std::size_t i = 0; i < spec.rows.size(); ++i)
-    pen.text(spec.rows[i].label, plot.x0 - pen.px(10.0), layout.centre_y[i], 1.0, 0.5);
-  const double label_top = plot_bottom + tick + pen.px(6.0);
-  for (std::size_t i = 0; i < plan.ticks.size(); ++i)
-    if (plan.tick_label_shown[i])
-      pen.text(formatTick(plan.ticks[i], plan.tick_step), xOf(plan.ticks[i]), label_top, 0.5, 0.0);
-  pen.font(kNoteFont);
-  for (std::size_t i = 0; i < spec.rows.size(); ++i) {
-    if (!plan.note_inside[i]) {
-      // The row's background behind the note, so reference and grid lines do not cross it.
-      Rgba background = i % 2 ? kStripe : Rgba{1.0, 1.0, 1.0, 1.0};
-      background.a = 0.85;
-      pen.colour(background);
-      cairo_rectangle(cr, plan.note_x[i] - pen.px(2.0), layout.centre_y[i] - pen.px(8.0),
-                      pen.textWidth(spec.rows[i].note) + pen.px(4.0), pen.px(16.0));
-      cairo_fill(cr);
-    }
-    pen.colour(plan.note_inside[i] ? Rgba{1.0, 1.0, 1.0, 1.0} : kNoteInk);
-    pen.text(spec.rows[i].note, plan.note_x[i], layout.centre_y[i], 0.0, 0.5);
-  }
-  pen.font(kNoteFont, true);
-  pen.colour(kReference);
-  for (const ReferenceLabel& r : plan.references)
-    pen.text(r.text, xOf(r.value), label_top + pen.px(19.0) * r.row, 0.5, 0.0);
-  pen.colour(kInk);
-  pen.font(kAxisFont);
-  pen.text(spec.value_label, plot.x0 + plot.width / 2,
-           label_top + pen.px(19.0) * plan.label_rows + pen.px(8.0), 0.5, 0.0);
-  if (!spec.title.empty()) {
-    // Centred on the figure; a title wider than the figure is set smaller until it fits.
-    pen.font(kTitleFont, true);
-    const double room = layout.width - pen.px(20.0);
-    const double w = pen.textWidth(spec.title);
-    if (w > room) cairo_set_font_size(cr, pen.px(kTitleFont) * room / w);
-    pen.text(spec.title, layout.width / 2.0, plot.y0 - pen.px(18.0), 0.5, 1.0);
-  }
+  drawText(spec, plan, pen, cr);
 }
 
 }  // namespace

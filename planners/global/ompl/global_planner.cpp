@@ -43,6 +43,42 @@ std::optional<Pose2> usablePose(const PoseValidity& validity, const Pose2& reque
   return pose;
 }
 
+// The outcome of an OMPL solve as a PlanStatus.
+PlanStatus toPlanStatus(ob::PlannerStatus status) {
+  switch (ob::PlannerStatus::StatusType(status)) {
+    case ob::PlannerStatus::EXACT_SOLUTION:
+      return PlanStatus::kSolved;
+    case ob::PlannerStatus::APPROXIMATE_SOLUTION:
+      return PlanStatus::kApproximate;
+    case ob::PlannerStatus::INVALID_START:
+      return PlanStatus::kInvalidStart;
+    case ob::PlannerStatus::INVALID_GOAL:
+      return PlanStatus::kInvalidGoal;
+    case ob::PlannerStatus::TIMEOUT:
+      return PlanStatus::kTimeout;
+    default:
+      return PlanStatus::kNoPath;
+  }
+}
+
+// The query from start to goal (reached within half a cell) under the objective.
+ob::ProblemDefinitionPtr problemDefinition(const ob::SpaceInformationPtr& si,
+                                           const TerrainPlanningContext& context,
+                                           const Pose2& start_pose, const Pose2& goal_pose,
+                                           ObjectiveKind objective) {
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<> start(si->getStateSpace()), goal(si->getStateSpace());
+  fromPose(start_pose, start.get());
+  fromPose(goal_pose, goal.get());
+  pdef->addStartState(start);
+  auto goal_state = std::make_shared<ob::GoalState>(si);
+  goal_state->setState(goal);
+  goal_state->setThreshold(0.5 * context.map().resolution());
+  pdef->setGoal(goal_state);
+  pdef->setOptimizationObjective(makeObjective(si, context, objective));
+  return pdef;
+}
+
 }  // namespace
 
 void setOmplSeed(std::uint32_t seed) { ompl::RNG::setSeed(seed); }
@@ -80,16 +116,7 @@ PlanResult planPath(const TerrainPlanningContext& context, const PlanRequest& re
   }
   result.goal = *goal_pose;
 
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  ob::ScopedState<> start(si->getStateSpace()), goal(si->getStateSpace());
-  fromPose(result.start, start.get());
-  fromPose(result.goal, goal.get());
-  pdef->addStartState(start);
-  auto goal_state = std::make_shared<ob::GoalState>(si);
-  goal_state->setState(goal);
-  goal_state->setThreshold(0.5 * context.map().resolution());
-  pdef->setGoal(goal_state);
-  pdef->setOptimizationObjective(makeObjective(si, context, objective));
+  auto pdef = problemDefinition(si, context, result.start, result.goal, objective);
   planner->setProblemDefinition(pdef);
   planner->setup();
 
@@ -105,26 +132,7 @@ PlanResult planPath(const TerrainPlanningContext& context, const PlanRequest& re
     status = ob::PlannerStatus::ABORT;
   }
   result.time_s = elapsed();
-  switch (ob::PlannerStatus::StatusType(status)) {
-    case ob::PlannerStatus::EXACT_SOLUTION:
-      result.status = PlanStatus::kSolved;
-      break;
-    case ob::PlannerStatus::APPROXIMATE_SOLUTION:
-      result.status = PlanStatus::kApproximate;
-      break;
-    case ob::PlannerStatus::INVALID_START:
-      result.status = PlanStatus::kInvalidStart;
-      break;
-    case ob::PlannerStatus::INVALID_GOAL:
-      result.status = PlanStatus::kInvalidGoal;
-      break;
-    case ob::PlannerStatus::TIMEOUT:
-      result.status = PlanStatus::kTimeout;
-      break;
-    default:
-      result.status = PlanStatus::kNoPath;
-      break;
-  }
+  result.status = toPlanStatus(status);
   if (result.status == PlanStatus::kApproximate && !request.accept_approximate)
     result.status = PlanStatus::kTimeout;
   if (result.status == PlanStatus::kSolved || result.status == PlanStatus::kApproximate) {
