@@ -20,8 +20,8 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include "terranav/planners/global/grid/cost_grid.hpp"
 #include "terranav/planners/global/global_planner.hpp"
+#include "terranav/planners/global/grid/cost_grid.hpp"
 #include "terranav/planners/global/ompl_adapter.hpp"
 #include "terranav/terrain/map_io.hpp"
 

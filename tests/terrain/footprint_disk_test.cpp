@@ -83,10 +83,11 @@ TEST(FootprintDisk, CellsAroundCentresAndOtherPointsMatchBruteForce) {
     // Points a quarter cell off a centre (q = 4), and at a centre (q = 1).
     for (const auto& [q, qx, qy] : {std::tuple<long, long, long>{1, 0, 0}, {4, 1, -1}, {4, 2, 2}}) {
       const Eigen::Vector2d p =
-          g.cellCenter({m, m}) + res * Eigen::Vector2d(static_cast<double>(qx) / q,
-                                                       static_cast<double>(qy) / q);
+          g.cellCenter({m, m}) +
+          res * Eigen::Vector2d(static_cast<double>(qx) / q, static_cast<double>(qy) / q);
       std::vector<std::pair<int, int>> expected;
-      for (const auto& [dx, dy] : bruteForceDisk(c, q, qx, qy)) expected.emplace_back(m + dx, m + dy);
+      for (const auto& [dx, dy] : bruteForceDisk(c, q, qx, qy))
+        expected.emplace_back(m + dx, m + dy);
       EXPECT_EQ(toPairs(diskCells(g, p, r)), expected) << "r " << r << " res " << res << " q " << q;
     }
     // At the corner of the grid the disk is clipped to it.

@@ -88,8 +88,7 @@ ob::Cost PlanarLengthObjective::motionCostHeuristic(const ob::State* s1,
   return motionCost(s1, s2);
 }
 
-TerrainWorkObjective::TerrainWorkObjective(const ob::SpaceInformationPtr& si,
-                                           const CostGrid& grid)
+TerrainWorkObjective::TerrainWorkObjective(const ob::SpaceInformationPtr& si, const CostGrid& grid)
     : ob::MechanicalWorkOptimizationObjective(si), grid_(grid) {}
 
 ob::Cost TerrainWorkObjective::stateCost(const ob::State* s) const {

@@ -67,8 +67,8 @@ ob::PlannerPtr omplPlanner(const ob::SpaceInformationPtr& si, const TerrainPlann
 }
 
 template <GridAlgorithm A>
-ob::PlannerPtr gridPlanner(const ob::SpaceInformationPtr& si,
-                           const TerrainPlanningContext& context, ObjectiveKind objective) {
+ob::PlannerPtr gridPlanner(const ob::SpaceInformationPtr& si, const TerrainPlanningContext& context,
+                           ObjectiveKind objective) {
   CostGrid grid = context.searchGrid();
   if (objective == ObjectiveKind::kLength) grid = uniformCostGrid(grid.geometry, grid.free);
   return std::make_shared<GridOmplPlanner>(si, std::move(grid), A);

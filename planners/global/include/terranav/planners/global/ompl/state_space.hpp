@@ -3,9 +3,9 @@
 // Costs depend on positions only (the SE2 distance's yaw part would make distance-based
 // heuristics inadmissible), hence planarPosition.
 
-#include <Eigen/Core>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/State.h>
+#include <Eigen/Core>
 
 #include "terranav/core/pose.hpp"
 #include "terranav/planners/global/terrain_planning.hpp"
