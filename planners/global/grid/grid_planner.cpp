@@ -94,6 +94,189 @@ void GridPlanner::push(std::int32_t cell, double g, double h) {
   open_.push({heapKey(f, gf), f, cell});
 }
 
+// A query's constants, shared by the search loop and the relax steps. Cell coordinates are in
+// the padded frame (the offset cancels in differences).
+struct GridPlanner::Query {
+  Query(Node* nodes_in, const PaddedCostField& field_in, std::uint32_t generation, double res_in,
+        double c_min_in, const CellIndex& goal)
+      : nodes(nodes_in),
+        field(field_in),
+        seen_stamp(generation),
+        closed_stamp(generation + 1),
+        stride(field_in.stride()),
+        res(res_in),
+        c_min(c_min_in),
+        goal_x(goal.ix + 1),
+        goal_y(goal.iy + 1) {
+    for (int k = 0; k < 8; ++k) {
+      offset[k] = kDx[k] + stride * kDy[k];
+      step_len[k] = res * (k >= 4 ? M_SQRT2 : 1.0);
+    }
+  }
+
+  double distance(int dx, int dy) const {
+    return res * std::sqrt(static_cast<double>(dx * dx + dy * dy));
+  }
+  double heuristic(int x, int y) const { return c_min * distance(x - goal_x, y - goal_y); }
+  // Diagonal moves need both orthogonal neighbours free (no corner cutting).
+  bool passable(std::int32_t s, int k) const {
+    const std::int32_t n = s + offset[k];
+    if (!field.free(n)) return false;
+    return k < 4 || (field.free(s + kDx[k]) && field.free(s + stride * kDy[k]));
+  }
+  // Between neighbouring centres the segment spends half its length in each cell.
+  double edgeCost(std::int32_t a, std::int32_t b, int k) const {
+    return 0.5 * step_len[k] * (static_cast<double>(field.at(a)) + field.at(b));
+  }
+
+  Node* nodes;
+  const PaddedCostField& field;
+  // A node is seen (g and parent set) in this query when its stamp is >= seen_stamp, and
+  // expanded when it equals closed_stamp.
+  std::uint32_t seen_stamp, closed_stamp;
+  int stride;
+  double res, c_min;
+  int goal_x, goal_y;
+  std::int32_t offset[8];
+  double step_len[8];
+};
+
+// Neighbour n of the expanded vertex s, whose parent is p (p != s), at padded (x, y).
+struct GridPlanner::Edge {
+  std::int32_t n, p;
+  int x, y, px, py;
+  bool seen;  ///< n has a g in this query
+};
+
+// A*: path 1 only.
+struct GridPlanner::AStarRelax {
+  bool settle(const Query&, std::int32_t) const { return true; }
+  void improve(const Query&, const Edge&, double&, std::int32_t&) const {}
+};
+
+// Basic Theta*: path 2 straight from the parent when its trace is cheaper.
+struct GridPlanner::ThetaStarRelax {
+  bool settle(const Query&, std::int32_t) const { return true; }
+  void improve(const Query& q, const Edge& e, double& cand, std::int32_t& cand_parent) const {
+    if (e.seen && q.nodes[e.n].parent == e.p) return;
+    // Path 2 only matters when it beats both path 1 and the cost n already has (if n already
+    // hangs on p, its cost is path 2's); the trace stops once it cannot.
+    const double best_known = e.seen ? std::min(cand, q.nodes[e.n].g) : cand;
+    const double g_p = q.nodes[e.p].g;
+    const double direct =
+        g_p + q.field.centerSegmentCost(e.px - 1, e.py - 1, e.x - 1, e.y - 1, best_known - g_p);
+    if (direct < cand) {
+      cand = direct;
+      cand_parent = e.p;
+    }
+  }
+};
+
+// Lazy Theta*: path 2 assumed visible at its lower bound, checked when the vertex is expanded.
+struct GridPlanner::LazyThetaStarRelax {
+  // SetVertex: verify the assumed line of sight from the parent, else take the best path 1
+  // through an expanded neighbour; false when there is none.
+  bool settle(const Query& q, std::int32_t s) const {
+    Node* nodes = q.nodes;
+    if (nodes[s].parent == s) return true;
+    double best = std::numeric_limits<double>::infinity();
+    std::int32_t best_parent = -1;
+    for (int k = 0; k < 8; ++k) {
+      const std::int32_t n = s - q.offset[k];  // neighbour in direction k + its opposite
+      if (nodes[n].stamp != q.closed_stamp || !q.passable(n, k)) continue;
+      const double c = nodes[n].g + q.edgeCost(n, s, k);
+      if (c < best) {
+        best = c;
+        best_parent = n;
+      }
+    }
+    const std::int32_t p = nodes[s].parent;
+    const int sx = s % q.stride, sy = s / q.stride;
+    const double direct = nodes[p].g + q.field.centerSegmentCost(p % q.stride - 1, p / q.stride - 1,
+                                                                 sx - 1, sy - 1, best - nodes[p].g);
+    if (direct <= best) {
+      best = direct;
+      best_parent = p;
+    }
+    if (best_parent < 0) return false;
+    nodes[s].g = best;
+    nodes[s].parent = best_parent;
+    return true;
+  }
+  void improve(const Query& q, const Edge& e, double& cand, std::int32_t& cand_parent) const {
+    const double c2 = q.nodes[e.p].g + q.c_min * q.distance(e.x - e.px, e.y - e.py);
+    if (c2 < cand) {
+      cand = c2;
+      cand_parent = e.p;
+    }
+  }
+};
+
+template <typename Relax>
+void GridPlanner::expand(const Query& q, const Relax& relax, std::int32_t s) {
+  Node* nodes = q.nodes;
+  const int sx = s % q.stride, sy = s / q.stride;
+  const std::int32_t p = nodes[s].parent;
+  const int px = p % q.stride, py = p / q.stride;
+  for (int k = 0; k < 8; ++k) {
+    if (!q.passable(s, k)) continue;
+    const std::int32_t n = s + q.offset[k];
+    if (nodes[n].stamp == q.closed_stamp) continue;
+    const int x = sx + kDx[k], y = sy + kDy[k];
+    double cand = nodes[s].g + q.edgeCost(s, n, k);
+    std::int32_t cand_parent = s;
+    const bool seen = nodes[n].stamp >= q.seen_stamp;
+    if (p != s) relax.improve(q, Edge{n, p, x, y, px, py, seen}, cand, cand_parent);
+    if (!seen || cand < nodes[n].g) {
+      nodes[n].stamp = q.seen_stamp;
+      nodes[n].g = cand;
+      nodes[n].parent = cand_parent;
+      push(n, cand, q.heuristic(x, y));
+    }
+  }
+}
+
+template <typename Relax>
+GridPlanner::SearchEnd GridPlanner::search(const Query& query, const Relax& relax, std::int32_t s0,
+                                           std::int32_t goal_cell,
+                                           const std::function<bool()>& should_stop,
+                                           long& expansions) {
+  const Query q = query;  // a local copy: stores to the nodes cannot alias its fields
+  Node* nodes = q.nodes;
+  const int stride = q.stride;
+  // The open list's f band is narrow (most keys rise by a fraction of a step's cost), so buckets
+  // are 1/64 of the least cost of an orthogonal step (measured: 1/8 to 1/256 all help A* on
+  // the authors' map 2; a step wide is no faster than one heap).
+  const double h0 = q.heuristic(s0 % stride, s0 / stride);
+  open_.reset(h0, q.c_min * q.res / 64.0);
+  nodes[s0].g = 0.0;
+  nodes[s0].parent = s0;
+  nodes[s0].stamp = q.seen_stamp;
+  push(s0, 0.0, h0);
+  while (!open_.empty()) {
+    const BucketHeap::Entry top = open_.pop();
+    const std::int32_t s = top.cell;
+    // The next vertex's three rows are far from this one's on large maps: fetch them meanwhile.
+    if (const BucketHeap::Entry* next = open_.peek()) {
+      const std::int32_t c = next->cell;
+      for (const std::int32_t row : {c - stride, c, c + stride}) {
+        __builtin_prefetch(&nodes[row - 1]);
+        __builtin_prefetch(&nodes[row + 1]);
+        __builtin_prefetch(q.field.data() + row);
+      }
+    }
+    if (nodes[s].stamp == q.closed_stamp || !keyHoldsG(top.key, nodes[s].g))
+      continue;  // stale entry
+    if (!relax.settle(q, s)) continue;
+    nodes[s].stamp = q.closed_stamp;
+    ++expansions;
+    if (s == goal_cell) return SearchEnd::kFound;
+    if (should_stop && (expansions & 255) == 0 && should_stop()) return SearchEnd::kStopped;
+    expand(q, relax, s);
+  }
+  return SearchEnd::kExhausted;
+}
+
 GridPlanResult GridPlanner::plan(GridAlgorithm algorithm, const Eigen::Vector2d& start,
                                  const Eigen::Vector2d& goal,
                                  const std::function<bool()>& should_stop) {
@@ -114,144 +297,38 @@ GridPlanResult GridPlanner::plan(GridAlgorithm algorithm, const Eigen::Vector2d&
     std::fill(nodes_.begin(), nodes_.end(), Node{});
     generation_ = 2;
   }
-  // A node is seen (g and parent set) in this query when its stamp is >= seen_stamp, and
-  // expanded when it equals closed_stamp.
-  const std::uint32_t seen_stamp = generation_, closed_stamp = generation_ + 1;
-  const int stride = field_.stride();
+  const Query q(nodes_.data(), field_, generation_, geo.resolution, grid_.c_min, *gc);
   const std::int32_t s0 = field_.index(sc->ix, sc->iy), goal_cell = field_.index(gc->ix, gc->iy);
-  const double res = geo.resolution, c_min = grid_.c_min;
-  // Cell coordinates in the padded frame (the offset cancels in differences).
-  const auto distance = [res](int dx, int dy) {
-    return res * std::sqrt(static_cast<double>(dx * dx + dy * dy));
-  };
-  const auto heuristic = [&](int x, int y) {
-    return c_min * distance(x - gc->ix - 1, y - gc->iy - 1);
-  };
-  std::int32_t offset[8];
-  double step_len[8];
-  for (int k = 0; k < 8; ++k) {
-    offset[k] = kDx[k] + stride * kDy[k];
-    step_len[k] = res * (k >= 4 ? M_SQRT2 : 1.0);
-  }
-  const bool any_angle = algorithm != GridAlgorithm::kAStar;
-  const bool lazy = algorithm == GridAlgorithm::kLazyThetaStar;
-  // Diagonal moves need both orthogonal neighbours free (no corner cutting).
-  const auto passable = [&](std::int32_t s, int k) {
-    const std::int32_t n = s + offset[k];
-    if (!field_.free(n)) return false;
-    return k < 4 || (field_.free(s + kDx[k]) && field_.free(s + stride * kDy[k]));
-  };
-  // Between neighbouring centres the segment spends half its length in each cell.
-  const auto edgeCost = [&](std::int32_t a, std::int32_t b, int k) {
-    return 0.5 * step_len[k] * (static_cast<double>(field_.at(a)) + field_.at(b));
-  };
-
-  // The open list's f band is narrow (most keys rise by a fraction of a step's cost), so buckets
-  // are 1/64 of the least cost of an orthogonal step (measured: 1/8 to 1/256 all help A* on
-  // the authors' map 2; a step wide is no faster than one heap).
-  const double h0 = heuristic(s0 % stride, s0 / stride);
-  open_.reset(h0, c_min * res / 64.0);
-  nodes_[s0].g = 0.0;
-  nodes_[s0].parent = s0;
-  nodes_[s0].stamp = seen_stamp;
-  push(s0, 0.0, h0);
-  bool found = false;
   long expansions = 0;
-  while (!open_.empty()) {
-    const BucketHeap::Entry top = open_.pop();
-    const std::int32_t s = top.cell;
-    // The next vertex's three rows are far from this one's on large maps: fetch them meanwhile.
-    if (const BucketHeap::Entry* next = open_.peek()) {
-      const std::int32_t c = next->cell;
-      for (const std::int32_t row : {c - stride, c, c + stride}) {
-        __builtin_prefetch(&nodes_[row - 1]);
-        __builtin_prefetch(&nodes_[row + 1]);
-        __builtin_prefetch(field_.data() + row);
-      }
-    }
-    if (nodes_[s].stamp == closed_stamp || !keyHoldsG(top.key, nodes_[s].g))
-      continue;  // stale entry
-    const int sx = s % stride, sy = s / stride;
-    if (lazy && nodes_[s].parent != s) {
-      // Lazy Theta* SetVertex: verify the assumed line of sight from the parent, else take the
-      // best path 1 through an expanded neighbour.
-      double best = std::numeric_limits<double>::infinity();
-      std::int32_t best_parent = -1;
-      for (int k = 0; k < 8; ++k) {
-        const std::int32_t n = s - offset[k];  // neighbour in direction k + its opposite
-        if (nodes_[n].stamp != closed_stamp || !passable(n, k)) continue;
-        const double c = nodes_[n].g + edgeCost(n, s, k);
-        if (c < best) {
-          best = c;
-          best_parent = n;
-        }
-      }
-      const std::int32_t p = nodes_[s].parent;
-      const double direct =
-          nodes_[p].g + field_.centerSegmentCost(p % stride - 1, p / stride - 1, sx - 1, sy - 1,
-                                                 best - nodes_[p].g);
-      if (direct <= best) {
-        best = direct;
-        best_parent = p;
-      }
-      if (best_parent < 0) continue;
-      nodes_[s].g = best;
-      nodes_[s].parent = best_parent;
-    }
-    nodes_[s].stamp = closed_stamp;
-    ++expansions;
-    if (s == goal_cell) {
-      found = true;
+  SearchEnd end = SearchEnd::kExhausted;
+  switch (algorithm) {
+    case GridAlgorithm::kAStar:
+      end = search(q, AStarRelax{}, s0, goal_cell, should_stop, expansions);
       break;
-    }
-    if (should_stop && (expansions & 255) == 0 && should_stop()) {
-      result.status = PlanStatus::kTimeout;
-      result.expansions = expansions;
-      return result;
-    }
-    const std::int32_t p = nodes_[s].parent;
-    const int px = p % stride, py = p / stride;
-    for (int k = 0; k < 8; ++k) {
-      if (!passable(s, k)) continue;
-      const std::int32_t n = s + offset[k];
-      if (nodes_[n].stamp == closed_stamp) continue;
-      const int x = sx + kDx[k], y = sy + kDy[k];
-      double cand = nodes_[s].g + edgeCost(s, n, k);
-      std::int32_t cand_parent = s;
-      const bool seen = nodes_[n].stamp >= seen_stamp;
-      if (any_angle && p != s) {
-        if (lazy) {
-          const double c2 = nodes_[p].g + c_min * distance(x - px, y - py);
-          if (c2 < cand) {
-            cand = c2;
-            cand_parent = p;
-          }
-        } else if (!(seen && nodes_[n].parent == p)) {
-          // Path 2 only matters when it beats both path 1 and the cost n already has (if n
-          // already hangs on p, its cost is path 2's); the trace stops once it cannot.
-          const double best_known = seen ? std::min(cand, nodes_[n].g) : cand;
-          const double direct = nodes_[p].g + field_.centerSegmentCost(px - 1, py - 1, x - 1, y - 1,
-                                                                       best_known - nodes_[p].g);
-          if (direct < cand) {
-            cand = direct;
-            cand_parent = p;
-          }
-        }
-      }
-      if (!seen || cand < nodes_[n].g) {
-        nodes_[n].stamp = seen_stamp;
-        nodes_[n].g = cand;
-        nodes_[n].parent = cand_parent;
-        push(n, cand, heuristic(x, y));
-      }
-    }
+    case GridAlgorithm::kThetaStar:
+      end = search(q, ThetaStarRelax{}, s0, goal_cell, should_stop, expansions);
+      break;
+    case GridAlgorithm::kLazyThetaStar:
+      end = search(q, LazyThetaStarRelax{}, s0, goal_cell, should_stop, expansions);
+      break;
   }
   result.expansions = expansions;
-  if (!found) {
-    result.status = PlanStatus::kNoPath;
+  if (end != SearchEnd::kFound) {
+    result.status = end == SearchEnd::kStopped ? PlanStatus::kTimeout : PlanStatus::kNoPath;
     return result;
   }
+  result.points = pathPoints(s0, goal_cell, start, goal);
+  if (algorithm != GridAlgorithm::kAStar) pullString(grid_, result.points);
+  const std::vector<Eigen::Vector2d>& pts = result.points;
+  result.cost = polylineCost(grid_, pts);
+  for (size_t i = 1; i < pts.size(); ++i) result.length_m += (pts[i] - pts[i - 1]).norm();
+  result.status = std::isfinite(result.cost) ? PlanStatus::kSolved : PlanStatus::kNoPath;
+  return result;
+}
 
+std::vector<Eigen::Vector2d> GridPlanner::pathPoints(std::int32_t s0, std::int32_t goal_cell,
+                                                     const Eigen::Vector2d& start,
+                                                     const Eigen::Vector2d& goal) const {
   std::vector<std::int32_t> cells;
   for (std::int32_t c = goal_cell;; c = nodes_[c].parent) {
     cells.push_back(c);
@@ -259,7 +336,7 @@ GridPlanResult GridPlanner::plan(GridAlgorithm algorithm, const Eigen::Vector2d&
   }
   std::reverse(cells.begin(), cells.end());
   // The exact start and goal replace their cells' centres where the segment stays free.
-  std::vector<Eigen::Vector2d>& pts = result.points;
+  std::vector<Eigen::Vector2d> pts;
   pts.push_back(start);
   for (size_t i = 0; i < cells.size(); ++i) {
     const Eigen::Vector2d c = center(cells[i]);
@@ -269,11 +346,7 @@ GridPlanResult GridPlanner::plan(GridAlgorithm algorithm, const Eigen::Vector2d&
     if (!(c - pts.back()).isZero()) pts.push_back(c);
   }
   if (!(goal - pts.back()).isZero() || pts.size() == 1) pts.push_back(goal);
-  if (any_angle) pullString(grid_, pts);
-  result.cost = polylineCost(grid_, pts);
-  for (size_t i = 1; i < pts.size(); ++i) result.length_m += (pts[i] - pts[i - 1]).norm();
-  result.status = std::isfinite(result.cost) ? PlanStatus::kSolved : PlanStatus::kNoPath;
-  return result;
+  return pts;
 }
 
 }  // namespace terranav

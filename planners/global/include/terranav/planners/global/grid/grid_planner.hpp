@@ -49,21 +49,38 @@ class GridPlanner {
   GridPlanResult plan(GridAlgorithm algorithm, const Eigen::Vector2d& start,
                       const Eigen::Vector2d& goal, const std::function<bool()>& should_stop = {});
 
+  /// The grid searched.
   const CostGrid& grid() const { return grid_; }
 
  private:
-  Eigen::Vector2d center(std::int32_t cell) const;
-  void push(std::int32_t cell, double g, double h);
-
-  const CostGrid& grid_;
-  PaddedCostField field_;
   /// Search state of one cell, packed so that a visit touches one cache line.
   struct Node {
     double g = 0.0;
     std::int32_t parent = -1;
     std::uint32_t stamp = 0;  ///< query generation: seen, or expanded (grid_planner.cpp)
   };
+  // One search loop (open list, closed set, expansion) over each algorithm's relax policy;
+  // all defined in grid_planner.cpp.
+  struct Query;
+  struct Edge;
+  struct AStarRelax;
+  struct ThetaStarRelax;
+  struct LazyThetaStarRelax;
+  enum class SearchEnd { kFound, kExhausted, kStopped };
 
+  template <typename Relax>
+  SearchEnd search(const Query& query, const Relax& relax, std::int32_t s0, std::int32_t goal_cell,
+                   const std::function<bool()>& should_stop, long& expansions);
+  template <typename Relax>
+  void expand(const Query& q, const Relax& relax, std::int32_t s);
+  std::vector<Eigen::Vector2d> pathPoints(std::int32_t s0, std::int32_t goal_cell,
+                                          const Eigen::Vector2d& start,
+                                          const Eigen::Vector2d& goal) const;
+  Eigen::Vector2d center(std::int32_t cell) const;
+  void push(std::int32_t cell, double g, double h);
+
+  const CostGrid& grid_;
+  PaddedCostField field_;
   // Per flat index of field_ (the padded ring is never entered).
   std::vector<Node> nodes_;
   std::uint32_t generation_ = 0;
