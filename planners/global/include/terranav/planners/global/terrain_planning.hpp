@@ -12,7 +12,7 @@
 
 #include "terranav/core/pose.hpp"
 #include "terranav/costs/terrain_model.hpp"
-#include "terranav/planners/global/cost_grid.hpp"
+#include "terranav/planners/global/grid/cost_grid.hpp"
 
 namespace terranav {
 
