@@ -22,6 +22,9 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kAuthorsPrefix = "authors:";
+// Walls lower than this stay in the heightfield alone (half a wheel's contact patch).
+constexpr double kMinSolidFaceM = 0.005;
+
 // Sub-stream of the scenario seed used by the task generator (primitives use their index).
 constexpr std::uint64_t kTaskSeedStream = 1000;
 // Draws per requested task before the generator gives up.
@@ -67,9 +70,16 @@ RandomEngine primitiveEngine(const ConfigNode& node, std::uint64_t scenario_seed
   return RandomEngine(seed);
 }
 
+// A box-shaped primitive whose walls become a solid once every primitive is drawn.
+struct PendingSolid {
+  Box2 box;
+  std::pair<double, double> ground;  // heights under it before it was drawn
+};
+
 // One primitive. Default combine per type: plane, cone, pit, plateau, bumps, noise add; ramp and
 // box take the maximum (a ramp or block rises out of the ground and never digs into a higher one).
-void applyPrimitive(ElevationMap& map, const ConfigNode& node, std::uint64_t seed, std::size_t i) {
+void applyPrimitive(ElevationMap& map, const ConfigNode& node, std::uint64_t seed, std::size_t i,
+                    std::vector<PendingSolid>& solids) {
   const std::string type = node.require<std::string>("type");
   const Box2 whole{map.geometry().origin, map.geometry().maxCorner()};
   if (type == "plane") {
@@ -108,8 +118,13 @@ void applyPrimitive(ElevationMap& map, const ConfigNode& node, std::uint64_t see
     if (type == "pit") node.check(value > 0.0, value_key, "must be positive");
     // box: f = top (absolute height); pit: f = -depth; plateau: f = +height.
     const double f = type == "pit" ? -value : value;
-    drawBox(map, box, f,
-            readCombine(node, type == "box" ? HeightCombine::kMax : HeightCombine::kAdd));
+    const HeightCombine combine =
+        readCombine(node, type == "box" ? HeightCombine::kMax : HeightCombine::kAdd);
+    const auto ground = heightRangeIn(map, box);
+    drawBox(map, box, f, combine);
+    // Raised boxes have vertical walls; a pit's walls face down and the heightfield keeps them.
+    const bool raises = type == "box" ? combine != HeightCombine::kMin : type == "plateau";
+    if (raises && ground) solids.push_back({box, *ground});
   } else if (type == "bumps") {
     node.allowOnly({"type", "combine", "count", "amplitude", "radius", "region", "seed"});
     const int count = node.require<int>("count");
@@ -158,7 +173,8 @@ GridGeometry readGridGeometry(const ConfigNode& terrain) {
 }
 
 ElevationMap buildTerrain(const ConfigNode& terrain, const std::string& base_dir,
-                          const ScenarioContext& context, std::uint64_t seed) {
+                          const ScenarioContext& context, std::uint64_t seed,
+                          std::vector<SolidBox>& solids) {
   terrain.allowOnly({"map", "size", "resolution", "origin", "base_height", "primitives"});
   ElevationMap map;
   if (terrain.has("map")) {
@@ -175,7 +191,11 @@ ElevationMap buildTerrain(const ConfigNode& terrain, const std::string& base_dir
   }
   if (terrain.has("primitives")) {
     const auto primitives = terrain.sequence("primitives");
-    for (std::size_t i = 0; i < primitives.size(); ++i) applyPrimitive(map, primitives[i], seed, i);
+    std::vector<PendingSolid> pending;
+    for (std::size_t i = 0; i < primitives.size(); ++i)
+      applyPrimitive(map, primitives[i], seed, i, pending);
+    for (const PendingSolid& p : pending)
+      if (auto solid = solidOfBox(map, p.box, p.ground, kMinSolidFaceM)) solids.push_back(*solid);
   }
   return map;
 }
@@ -406,7 +426,7 @@ Scenario loadScenario(const std::string& path, const ScenarioContext& context) {
   root.read("name", s.name);
   root.read("description", s.description);
   root.read("seed", s.seed);
-  s.map = buildTerrain(root.child("terrain"), base_dir, context, s.seed);
+  s.map = buildTerrain(root.child("terrain"), base_dir, context, s.seed, s.solids);
   if (root.has("tasks"))
     s.tasks = readTasks(root.child("tasks"), s.map, base_dir, context, s.seed, s.route);
   root.read("robot", s.robot_name);

@@ -72,8 +72,10 @@ struct BulletWorld::Impl {
   std::unique_ptr<btHeightfieldTerrainShape> terrain_shape;
   std::unique_ptr<btBoxShape> chassis_shape;
   std::unique_ptr<btCylinderShape> wheel_shape;
+  std::vector<std::unique_ptr<btBoxShape>> solid_shapes;
+  btRigidBody* chassis = nullptr;
   std::vector<std::unique_ptr<btDefaultMotionState>> motion_states;
-  std::vector<std::unique_ptr<btRigidBody>> bodies;  // [0] terrain, [1] chassis, [2..5] wheels
+  std::vector<std::unique_ptr<btRigidBody>> bodies;        // terrain, solids, chassis, wheels
   std::vector<std::unique_ptr<btHingeConstraint>> hinges;  // FL, FR, RL, RR
   BulletRobotParams params;
   double track_width_m = 0.0;
@@ -91,15 +93,96 @@ struct BulletWorld::Impl {
     return bodies.back().get();
   }
 
+  void addTerrain(const ElevationMap& map, float lowest, float highest);
+  void addSolid(const SolidBox& solid, std::size_t index);
+  void addRobot(const ElevationMap& map, const RobotParams& robot, const Pose2& start,
+                double cell_ground);
+
   ~Impl() {
     for (auto& h : hinges) world.removeConstraint(h.get());
     for (auto& b : bodies) world.removeRigidBody(b.get());
   }
 };
 
+void BulletWorld::Impl::addTerrain(const ElevationMap& map, float lowest, float highest) {
+  terrain = map;
+  Eigen::MatrixXf& heights = terrain.elevation();
+  heights = heights.unaryExpr([lowest](float h) { return std::isnan(h) ? lowest : h; });
+  // Heightfield: one sample per cell centre, read in place from the layer (x fastest, as Bullet
+  // expects). Bullet centres the shape on its bounding box, so the body sits at the middle of
+  // the samples' extent.
+  const GridGeometry& g = map.geometry();
+  terrain_shape = std::make_unique<btHeightfieldTerrainShape>(
+      g.size_x, g.size_y, heights.data(), btScalar(1), btScalar(lowest), btScalar(highest), 2,
+      PHY_FLOAT, false);
+  terrain_shape->setLocalScaling(btVector3(btScalar(g.resolution), btScalar(g.resolution), 1));
+  const Eigen::Vector3d centre(g.origin.x() + 0.5 * g.lengthX(), g.origin.y() + 0.5 * g.lengthY(),
+                               0.5 * (lowest + highest));
+  addBody(0.0, terrain_shape.get(), toBt(Eigen::Isometry3d(Eigen::Translation3d(centre))));
+}
+
+void BulletWorld::Impl::addSolid(const SolidBox& solid, std::size_t index) {
+  const Eigen::Vector3d lo(solid.footprint.min.x(), solid.footprint.min.y(), solid.bottom_m);
+  const Eigen::Vector3d hi(solid.footprint.max.x(), solid.footprint.max.y(), solid.top_m);
+  const bool finite = lo.allFinite() && hi.allFinite();
+  TERRANAV_REQUIRE(finite && (hi - lo).minCoeff() > 0.0, "bullet world",
+                   "solids[" + toText(static_cast<int>(index)) + "]",
+                   "expected finite max > min in x, y and z",
+                   toText(lo.x()) + "," + toText(lo.y()) + "," + toText(lo.z()) + " .. " +
+                       toText(hi.x()) + "," + toText(hi.y()) + "," + toText(hi.z()));
+  solid_shapes.push_back(std::make_unique<btBoxShape>(toBt(0.5 * (hi - lo))));
+  solid_shapes.back()->setMargin(btScalar(0.002));
+  addBody(0.0, solid_shapes.back().get(),
+          toBt(Eigen::Isometry3d(Eigen::Translation3d(0.5 * (lo + hi)))));
+}
+
+void BulletWorld::Impl::addRobot(const ElevationMap& map, const RobotParams& robot,
+                                 const Pose2& start, double cell_ground) {
+  // Chassis box with its underside clearance_m above the wheels' contact plane; wheels at the
+  // corners of the wheel_base x track_width rectangle, axles along the chassis' y axis.
+  const double r = params.wheel_radius_m;
+  const double chassis_z = robot.clearance_m + 0.5 * robot.height_m;  // above the ground
+  chassis_shape = std::make_unique<btBoxShape>(btVector3(btScalar(0.5 * robot.length_m),
+                                                         btScalar(0.5 * robot.width_m),
+                                                         btScalar(0.5 * robot.height_m)));
+  wheel_shape = std::make_unique<btCylinderShape>(
+      btVector3(btScalar(r), btScalar(0.5 * params.wheel_width_m), btScalar(r)));
+  // Bullet's default collision margin (4 cm) would round the 4 cm wheels into balls and move
+  // their contacts; a few millimetres keep the contact geometry of the real parts.
+  chassis_shape->setMargin(btScalar(0.002));
+  wheel_shape->setMargin(btScalar(0.002));
+  // The robot starts on the terrain's tangent plane at the start, its heading kept.
+  const Eigen::Vector3d up = terrainNormal(map, start.position());
+  const Eigen::Vector3d heading(std::cos(start.yaw), std::sin(start.yaw), 0.0);
+  const Eigen::Vector3d forward = (heading - heading.dot(up) * up).normalized();
+  Eigen::Matrix3d axes;
+  axes << forward, up.cross(forward), up;
+  const double ground_z = map.heightAt(start.position()).value_or(cell_ground);
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.linear() = axes;
+  base.translation() = Eigen::Vector3d(start.x, start.y, ground_z) + 0.002 * up;
+  chassis = addBody(params.chassis_mass_kg, chassis_shape.get(),
+                    toBt(base * Eigen::Translation3d(0, 0, chassis_z)));
+  for (int k = 0; k < 4; ++k) {
+    const double x = (k < 2 ? 0.5 : -0.5) * robot.wheel_base_m;
+    const double y = (k % 2 == 0 ? 0.5 : -0.5) * robot.track_width_m;
+    btRigidBody* wheel = addBody(params.wheel_mass_kg, wheel_shape.get(),
+                                 toBt(base * Eigen::Translation3d(x, y, r)));
+    hinges.push_back(std::make_unique<btHingeConstraint>(
+        *chassis, *wheel, btVector3(btScalar(x), btScalar(y), btScalar(r - chassis_z)),
+        btVector3(0, 0, 0), btVector3(0, 1, 0), btVector3(0, 1, 0)));
+    world.addConstraint(hinges.back().get(), true);  // no collisions chassis - wheel
+  }
+}
+
 BulletWorld::BulletWorld(const ElevationMap& terrain, const RobotParams& robot, const Pose2& start,
                          const BulletRobotParams& params)
-    : impl_(std::make_unique<Impl>()) {
+    : BulletWorld(terrain, {}, robot, start, params) {}
+
+BulletWorld::BulletWorld(const ElevationMap& terrain, const std::vector<SolidBox>& solids,
+                         const RobotParams& robot, const Pose2& start,
+                         const BulletRobotParams& params, const EventThresholds& thresholds)
+    : impl_(std::make_unique<Impl>()), monitor_(thresholds) {
   params.validate();
   robot.validate();
   const auto range = terrain.heightRange();
@@ -110,60 +193,11 @@ BulletWorld::BulletWorld(const ElevationMap& terrain, const RobotParams& robot, 
   Impl& w = *impl_;
   w.params = params;
   w.track_width_m = robot.track_width_m;
-  w.terrain = terrain;
-  const float lowest = range->first, highest = range->second;
-  Eigen::MatrixXf& heights = w.terrain.elevation();
-  heights = heights.unaryExpr([lowest](float h) { return std::isnan(h) ? lowest : h; });
   w.world.setGravity(btVector3(0, 0, btScalar(-9.81)));
   w.world.getSolverInfo().m_numIterations = params.solver_iterations;
-
-  // Heightfield: one sample per cell centre, read in place from the layer (x fastest, as Bullet
-  // expects). Bullet centres the shape on its bounding box, so the body sits at the middle of
-  // the samples' extent.
-  const GridGeometry& g = terrain.geometry();
-  w.terrain_shape = std::make_unique<btHeightfieldTerrainShape>(
-      g.size_x, g.size_y, heights.data(), btScalar(1), btScalar(lowest), btScalar(highest), 2,
-      PHY_FLOAT, false);
-  w.terrain_shape->setLocalScaling(btVector3(btScalar(g.resolution), btScalar(g.resolution), 1));
-  const Eigen::Vector3d centre(g.origin.x() + 0.5 * g.lengthX(), g.origin.y() + 0.5 * g.lengthY(),
-                               0.5 * (lowest + highest));
-  w.addBody(0.0, w.terrain_shape.get(), toBt(Eigen::Isometry3d(Eigen::Translation3d(centre))));
-
-  // Chassis box with its underside clearance_m above the wheels' contact plane; wheels at the
-  // corners of the wheel_base x track_width rectangle, axles along the chassis' y axis.
-  const double r = params.wheel_radius_m;
-  const double chassis_z = robot.clearance_m + 0.5 * robot.height_m;  // above the ground
-  w.chassis_shape = std::make_unique<btBoxShape>(btVector3(btScalar(0.5 * robot.length_m),
-                                                           btScalar(0.5 * robot.width_m),
-                                                           btScalar(0.5 * robot.height_m)));
-  w.wheel_shape = std::make_unique<btCylinderShape>(
-      btVector3(btScalar(r), btScalar(0.5 * params.wheel_width_m), btScalar(r)));
-  // Bullet's default collision margin (4 cm) would round the 4 cm wheels into balls and move
-  // their contacts; a few millimetres keep the contact geometry of the real parts.
-  w.chassis_shape->setMargin(btScalar(0.002));
-  w.wheel_shape->setMargin(btScalar(0.002));
-  // The robot starts on the terrain's tangent plane at the start, its heading kept.
-  const Eigen::Vector3d up = terrainNormal(terrain, start.position());
-  const Eigen::Vector3d heading(std::cos(start.yaw), std::sin(start.yaw), 0.0);
-  const Eigen::Vector3d forward = (heading - heading.dot(up) * up).normalized();
-  Eigen::Matrix3d axes;
-  axes << forward, up.cross(forward), up;
-  const double ground_z = terrain.heightAt(start.position()).value_or(*ground);
-  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-  base.linear() = axes;
-  base.translation() = Eigen::Vector3d(start.x, start.y, ground_z) + 0.002 * up;
-  btRigidBody* chassis = w.addBody(params.chassis_mass_kg, w.chassis_shape.get(),
-                                   toBt(base * Eigen::Translation3d(0, 0, chassis_z)));
-  for (int k = 0; k < 4; ++k) {
-    const double x = (k < 2 ? 0.5 : -0.5) * robot.wheel_base_m;
-    const double y = (k % 2 == 0 ? 0.5 : -0.5) * robot.track_width_m;
-    btRigidBody* wheel = w.addBody(params.wheel_mass_kg, w.wheel_shape.get(),
-                                   toBt(base * Eigen::Translation3d(x, y, r)));
-    w.hinges.push_back(std::make_unique<btHingeConstraint>(
-        *chassis, *wheel, btVector3(btScalar(x), btScalar(y), btScalar(r - chassis_z)),
-        btVector3(0, 0, 0), btVector3(0, 1, 0), btVector3(0, 1, 0)));
-    w.world.addConstraint(w.hinges.back().get(), true);  // no collisions chassis - wheel
-  }
+  w.addTerrain(terrain, range->first, range->second);
+  for (std::size_t i = 0; i < solids.size(); ++i) w.addSolid(solids[i], i);
+  w.addRobot(terrain, robot, start, *ground);
 }
 
 BulletWorld::~BulletWorld() = default;
@@ -185,18 +219,46 @@ void BulletWorld::drive(const Twist& command, double duration_s) {
     w.hinges[static_cast<std::size_t>(k)]->enableAngularMotor(
         true, btScalar(k % 2 == 0 ? left : right), impulse);
   const long steps = std::lround(duration_s / dt);
+  ChassisSample sample;
+  sample.command = command;
   for (long i = 0; i < steps; ++i) {
     w.world.stepSimulation(btScalar(dt), 0, btScalar(dt));
+    time_s_ += dt;
     // Checked every step: a robot that rolls over keeps tumbling and may end upright.
-    if (tiltFromTerrainRad() > kTippedTiltRad) tipped_ = true;
+    sample.time_s = time_s_;
+    sample.pose = chassisPose();
+    sample.velocity = chassisVelocity();
+    sample.terrain_normal = terrainNormal(w.terrain, sample.pose.translation().head<2>());
+    sample.chassis_contact = chassisTouches();
+    sample.on_map =
+        w.terrain.geometry().contains(Eigen::Vector2d(sample.pose.translation().head<2>()));
+    monitor_.update(sample, dt);
   }
-  time_s_ += static_cast<double>(steps) * dt;
 }
 
 Eigen::Isometry3d BulletWorld::chassisPose() const {
   btTransform t;
-  impl_->bodies[1]->getMotionState()->getWorldTransform(t);
+  impl_->chassis->getMotionState()->getWorldTransform(t);
   return fromBt(t);
+}
+
+Eigen::Vector3d BulletWorld::chassisVelocity() const {
+  return fromBt(impl_->chassis->getLinearVelocity());
+}
+
+bool BulletWorld::chassisTouches() const {
+  btDispatcher* dispatcher = impl_->world.getDispatcher();
+  const btCollisionObject* chassis = impl_->chassis;
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    const btCollisionObject* other = manifold->getBody0() == chassis   ? manifold->getBody1()
+                                     : manifold->getBody1() == chassis ? manifold->getBody0()
+                                                                       : nullptr;
+    if (other == nullptr || !other->isStaticObject()) continue;
+    for (int c = 0; c < manifold->getNumContacts(); ++c)
+      if (manifold->getContactPoint(c).getDistance() < btScalar(0.001)) return true;
+  }
+  return false;
 }
 
 Pose2 BulletWorld::planarPose() const {

@@ -102,6 +102,26 @@ void drawBox(ElevationMap& map, const Box2& box, double value_m, HeightCombine c
   });
 }
 
+std::optional<std::pair<double, double>> heightRangeIn(const ElevationMap& map, const Box2& box) {
+  std::optional<std::pair<double, double>> range;
+  forCellsIn(map, box, [&](int ix, int iy, const Eigen::Vector2d&) {
+    const double h = map.at(ix, iy);
+    if (std::isnan(h)) return;
+    if (!range) range.emplace(h, h);
+    range->first = std::min(range->first, h);
+    range->second = std::max(range->second, h);
+  });
+  return range;
+}
+
+std::optional<SolidBox> solidOfBox(const ElevationMap& map, const Box2& box,
+                                   const std::pair<double, double>& ground, double min_face_m) {
+  const auto now = heightRangeIn(map, box);
+  if (!now || now->first < ground.second + min_face_m) return std::nullopt;
+  // The bottom reaches below the ground so no seam opens between the box and the heightfield.
+  return SolidBox{box, ground.first - 0.05, now->first};
+}
+
 void drawBumps(ElevationMap& map, int count, double amplitude_min, double amplitude_max,
                double sigma_min_m, double sigma_max_m, const Box2& region, RandomEngine& rng,
                HeightCombine combine) {

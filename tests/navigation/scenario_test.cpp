@@ -17,8 +17,8 @@
 #include <unistd.h>
 
 #include "terranav/core/error.hpp"
-#include "terranav/terrain/map_io.hpp"
 #include "terranav/navigation/scenario.hpp"
+#include "terranav/terrain/map_io.hpp"
 #include "terranav/terrain/terrain_builder.hpp"
 
 namespace terranav {
@@ -192,6 +192,19 @@ TEST_F(ScenarioTest, SimWorldHasPlatformRampsAndATenSegmentRoute) {
   EXPECT_EQ(s.robot_name, "sim_robot");
   EXPECT_EQ(s.robot.name, "sim_robot");
   EXPECT_DOUBLE_EQ(s.robot.footprint_radius_m, 0.2);
+}
+
+TEST_F(ScenarioTest, SimWorldBoxesAndTheLedgeBecomeSolidsThePitDoesNot) {
+  const Scenario s = loadScenario(scenarioDir() + "/sim_world.yaml", {});
+  // Platform, ledge and five bricks; the pit digs into the platform, whose solid stops below it.
+  ASSERT_EQ(s.solids.size(), 7u);
+  EXPECT_NEAR(s.solids[0].top_m, 0.375, 1e-6);
+  EXPECT_DOUBLE_EQ(s.solids[0].footprint.min.x(), -1.5);
+  const double tops[] = {0.415, 0.08, 0.12, 0.17, 0.22, 0.27};
+  for (std::size_t k = 1; k < s.solids.size(); ++k) {
+    EXPECT_NEAR(s.solids[k].top_m, tops[k - 1], 1e-6) << "solid " << k;
+    EXPECT_LT(s.solids[k].bottom_m, 0.0 + (k == 1 ? 0.4 : 0.0));
+  }
 }
 
 TEST_F(ScenarioTest, PrimitivesFollowTheirClosedForms) {

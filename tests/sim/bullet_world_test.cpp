@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "sim_test_support.hpp"
 #include "terranav/core/error.hpp"
 #include "terranav/robot/tip_over.hpp"
 #include "terranav/sim/bullet_world.hpp"
@@ -15,19 +16,7 @@ namespace terranav {
 namespace {
 
 // 3 m x 3 m at 5 cm from (-1.5, -1.5); height = 0.2 + gx * x + gy * y.
-ElevationMap plane(double gx, double gy) {
-  GridGeometry g;
-  g.resolution = 0.05;
-  g.size_x = g.size_y = 60;
-  g.origin = Eigen::Vector2d(-1.5, -1.5);
-  ElevationMap map(g);
-  for (int iy = 0; iy < g.size_y; ++iy)
-    for (int ix = 0; ix < g.size_x; ++ix) {
-      const Eigen::Vector2d c = g.cellCenter({ix, iy});
-      map.at(ix, iy) = static_cast<float>(0.2 + gx * c.x() + gy * c.y());
-    }
-  return map;
-}
+ElevationMap plane(double gx, double gy) { return test::planeMap(gx, gy, 0.2); }
 
 TEST(BulletWorld, RestsOnTheGroundTheMapDescribes) {
   const RobotParams robot;

@@ -13,6 +13,7 @@
 #include "terranav/robot/robot_params.hpp"
 #include "terranav/terrain/elevation_map.hpp"
 #include "terranav/terrain/map_io.hpp"
+#include "terranav/terrain/terrain_builder.hpp"
 
 namespace terranav {
 
@@ -28,6 +29,8 @@ struct Scenario {
   std::string source_file;
   std::string description;
   ElevationMap map;
+  /// Static boxes for the walls of `box` and `plateau` primitives (rigid-body simulation).
+  std::vector<SolidBox> solids;
   std::vector<NavTask> tasks;
   std::string robot_name;  ///< robot preset name (empty = the built-in default robot)
   RobotParams robot;       ///< the robot, read from robot_file (defaults when there is none)

@@ -2,17 +2,22 @@
 // Rigid-body simulation of the four-wheel differential-drive robot on a terrain, in Bullet: the
 // elevation map as a btHeightfieldTerrainShape, the chassis a box, the wheels cylinders on hinge
 // motors with a torque limit, a fixed step of 1/240 s and 50 solver iterations, a fresh world per
-// BulletWorld. It confirms the analytic tip-over margin (tip_over.hpp) and drives the robot with
-// the same (v, w) commands as the kinematic simulator. Bullet types stay in bullet_world.cpp.
+// BulletWorld. Static boxes give bricks, ledges and platforms their vertical walls (the
+// heightfield alone would make each a ramp one cell wide). It confirms the analytic tip-over margin
+// (tip_over.hpp) and drives the robot with the same (v, w) commands as the kinematic simulator.
+// Bullet types stay in bullet_world.cpp.
 
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include <Eigen/Geometry>
 
 #include "terranav/core/pose.hpp"
 #include "terranav/robot/robot_params.hpp"
+#include "terranav/sim/sim_events.hpp"
 #include "terranav/terrain/elevation_map.hpp"
+#include "terranav/terrain/terrain_builder.hpp"
 
 namespace terranav {
 
@@ -38,6 +43,11 @@ class BulletWorld {
   /// parameters, a map without known cells or a start off the map.
   BulletWorld(const ElevationMap& terrain, const RobotParams& robot, const Pose2& start,
               const BulletRobotParams& params = {});
+  /// Same, with static boxes on the terrain (SolidBox, e.g. Scenario::solids) and event rules.
+  /// Throws InputError also for a NaN cell under the start or a box that is not a box.
+  BulletWorld(const ElevationMap& terrain, const std::vector<SolidBox>& solids,
+              const RobotParams& robot, const Pose2& start, const BulletRobotParams& params = {},
+              const EventThresholds& thresholds = {});
   ~BulletWorld();
   BulletWorld(const BulletWorld&) = delete;
   BulletWorld& operator=(const BulletWorld&) = delete;
@@ -50,19 +60,25 @@ class BulletWorld {
   Eigen::Isometry3d chassisPose() const;
   /// Planar pose of the chassis: position and heading of its forward axis.
   Pose2 planarPose() const;
+  /// Linear velocity of the chassis, m/s, map frame.
+  Eigen::Vector3d chassisVelocity() const;
   /// Angle between the chassis' up axis and the terrain normal under it, rad.
   double tiltFromTerrainRad() const;
-  /// True once the chassis' tilt from the terrain has exceeded 60 degrees at any step so far.
-  bool tippedOver() const { return tipped_; }
+  /// True once a tipped event was raised (tilt from the terrain beyond the threshold for the
+  /// sustain time, or upside down).
+  bool tippedOver() const { return monitor_.tipped(); }
+  /// Events so far (EventMonitor's rules), in time order.
+  const std::vector<SimEvent>& events() const { return monitor_.events(); }
+  /// Simulated time so far, s.
   double time() const { return time_s_; }
 
-  static constexpr double kTippedTiltRad = 60.0 * M_PI / 180.0;
-
  private:
+  bool chassisTouches() const;
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  EventMonitor monitor_;
   double time_s_ = 0.0;
-  bool tipped_ = false;
 };
 
 }  // namespace terranav

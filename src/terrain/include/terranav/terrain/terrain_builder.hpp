@@ -5,6 +5,8 @@
 // Scenario files (scenarios/README.md) name these primitives; tests build fixtures with them.
 
 #include <cstdint>
+#include <optional>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -25,6 +27,23 @@ struct Box2 {
     return p.x() >= min.x() && p.x() <= max.x() && p.y() >= min.y() && p.y() <= max.y();
   }
 };
+
+/// A static rigid box with vertical faces (a brick, a platform, a ledge) for rigid-body
+/// simulation: a heightfield turns such a step into a ramp one cell wide.
+struct SolidBox {
+  Box2 footprint;
+  double bottom_m = 0.0;
+  double top_m = 0.0;
+};
+
+/// Lowest and highest known height of the cells whose centres lie in `box` (nullopt if none).
+std::optional<std::pair<double, double>> heightRangeIn(const ElevationMap& map, const Box2& box);
+
+/// The solid of a box drawn onto ground whose heights under it ranged over `ground`: its top
+/// is the lowest height now inside the box (a later pit lowers it), its bottom below the
+/// ground; nullopt when that top rises less than `min_face_m` above the highest ground.
+std::optional<SolidBox> solidOfBox(const ElevationMap& map, const Box2& box,
+                                   const std::pair<double, double>& ground, double min_face_m);
 
 /// A map of constant height over the geometry.
 ElevationMap makeFlatMap(const GridGeometry& geometry, double height_m);
