@@ -18,6 +18,7 @@ void addBenchTable1Command(CLI::App& app, const std::vector<std::string>& comman
     Table1Options options;
     bool no_resume = false;
     bool no_figures = false;
+    std::string plant = "kinematic";
   };
   auto state = std::make_shared<State>();
   Table1Options& o = state->options;
@@ -41,10 +42,13 @@ void addBenchTable1Command(CLI::App& app, const std::vector<std::string>& comman
                   "Repository root holding scenarios/ (default: $TERRANAV_SOURCE_DIR or .)");
   cmd->add_flag("--no-resume", state->no_resume, "Recompute tasks already in <output>/.runs");
   cmd->add_flag("--no-figures", state->no_figures, "Do not write the PNG figures");
+  cmd->add_option("--plant", state->plant, "kinematic (the authors' protocol) or bullet")
+      ->capture_default_str();
   cmd->callback([state, command_line] {
     Table1Options options = state->options;
     options.resume = !state->no_resume;
     options.figures = !state->no_figures;
+    options.plant = parsePlantKind(state->plant, "bench table1", "--plant");
     options.run_info = commandRunInfo(command_line);
     std::cout << runTable1(options, std::cerr).markdown;
   });

@@ -25,6 +25,9 @@ void addFollowCommand(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Noise seed")->capture_default_str();
   cmd->add_option("--output,-o", o->output, "PNG file (default: follow_<name>_task_<N>.png)");
   cmd->add_option("--csv", o->csv, "Also write the trajectory as CSV (x,y,yaw)");
+  cmd->add_option("--plant", o->plant,
+                  "kinematic (the authors' protocol) or bullet (the four-wheel robot in Bullet)")
+      ->capture_default_str();
   cmd->add_option("--source-dir", o->source_dir,
                   "Repository root holding scenarios/ (default: $TERRANAV_SOURCE_DIR or .)");
   cmd->callback([o] { runFollow(*o, std::cout); });

@@ -1,5 +1,8 @@
 #include "terranav/experiments/follow_run.hpp"
 
+#include "follower_setup.hpp"
+
+#include <filesystem>
 #include <iomanip>
 #include <memory>
 #include <ostream>
@@ -9,6 +12,7 @@
 #include "terranav/costs/terrain_model.hpp"
 #include "terranav/costs/trajectory_cost.hpp"
 #include "terranav/experiments/input.hpp"
+#include "terranav/experiments/plant_output.hpp"
 #include "terranav/navigation/path_follower.hpp"
 #include "terranav/navigation/run_setup.hpp"
 #include "terranav/planners/local/controller_preset.hpp"
@@ -18,31 +22,23 @@
 namespace terranav {
 namespace {
 
-/// The preset: --controller (file or name), else the scenario's, else authors_sr.
-std::string resolvePreset(const FollowRunOptions& o, const Scenario& scenario) {
-  if (o.controller.empty() && !scenario.controller_file.empty()) return scenario.controller_file;
-  return controllerPresetPath(o.controller.empty() ? "authors_sr" : o.controller, o.source_dir,
-                              "follow", "--controller");
-}
+namespace fs = std::filesystem;
 
 }  // namespace
 
 void runFollow(const FollowRunOptions& o, std::ostream& out) {
   const Scenario scenario = loadInput(o.input, o.authors_data);
   const NavTask* task = &findTask(scenario, o.input, o.task_id);
-  const ControllerPreset preset = loadControllerPreset(resolvePreset(o, scenario));
-  const ControllerSetup setup = resolveController(preset, scenario.robot);
-  const TerrainModel terrain(scenario.map, setup.terrain);
-  const TrajectoryCost cost(terrain.costModel());
-  MppiParams params = setup.mppi;
-  params.seed = o.seed;
-  MppiController controller(cost, params);
-  // Safety is judged with the scenario's robot and the paper's analysis, whatever the preset.
-  TerrainSetup safety_setup;
-  safety_setup.robot = scenario.robot;
-  const TerrainModel safety(scenario.map, safety_setup);
-  const FollowResult r = followTask(controller, safety.validity(), *task);
-  out << "robot: " << setup.terrain.describeRobot() << "\n";
+  const PlantKind kind = parsePlantKind(o.plant, "follow", "--plant");
+  const auto f = makeFollowerSetup(scenario, o.controller, o.source_dir, o.seed, "follow");
+  const ControllerPreset& preset = f->preset;
+  const ControllerSetup& setup = f->setup;
+  const TerrainModel& safety = *f->safety;
+  const auto plant = makePlant(kind, {&scenario.map, &scenario.solids, &scenario.robot},
+                               f->controller->params().limits, task->start, FollowOptions{}.dt);
+  const FollowResult r = followTask(*f->controller, safety.validity(), *task, *plant);
+  out << "robot: " << setup.terrain.describeRobot() << ", plant: " << toString(kind) << "\n";
+  printEvents(r.events, out);
 
   double control_mean = 0;
   for (double t : r.control_time_s) control_mean += t;
@@ -85,6 +81,12 @@ void runFollow(const FollowRunOptions& o, std::ostream& out) {
   if (!o.csv.empty()) {
     viz::writePathCsv(r.trajectory, o.csv);
     out << "wrote " << o.csv << "\n";
+    if (kind == PlantKind::kBullet) {
+      const std::string stem = (fs::path(o.csv).parent_path() / fs::path(o.csv).stem()).string();
+      writeTrajectory3Csv(r.trajectory3d, stem + "_3d.csv");
+      writeEventsText(r.events, stem + "_events.txt");
+      out << "wrote " << stem << "_3d.csv and " << stem << "_events.txt\n";
+    }
   }
 }
 

@@ -39,9 +39,10 @@ std::unique_ptr<MapContext> loadMap(const MapSpec& spec, const Table1Options& op
   auto mc = std::make_unique<MapContext>();
   mc->spec = &spec;
   if (spec.authors_index > 0)
-    TERRANAV_REQUIRE(have_authors, "bench table1", "--authors-data",
-                     "map " + std::string(spec.id) + " needs the authors' folder (with data/map_1.xml)",
-                     options.authors_data_dir);
+    TERRANAV_REQUIRE(
+        have_authors, "bench table1", "--authors-data",
+        "map " + std::string(spec.id) + " needs the authors' folder (with data/map_1.xml)",
+        options.authors_data_dir);
   ScenarioContext context;
   context.authors_data_dir = options.authors_data_dir;
   mc->input_files = {options.source_dir + "/scenarios/" + spec.scenario};
@@ -53,6 +54,7 @@ std::unique_ptr<MapContext> loadMap(const MapSpec& spec, const Table1Options& op
     mc->input_files.push_back(options.authors_data_dir + "/data/tasks_map_" + n + ".xml");
   }
   mc->map = std::move(s.map);
+  mc->solids = std::move(s.solids);
   mc->tasks = std::move(s.tasks);
   mc->robot = s.robot;
   if (options.tasks > 0 && static_cast<int>(mc->tasks.size()) > options.tasks)
@@ -91,6 +93,8 @@ Fingerprint pairFingerprint(const PairContext& pc, const Table1Options& o) {
   fp.add("protocol", protocol.str());
   fp.add("map_size",
          toText(pc.map->map.geometry().size_x) + " " + toText(pc.map->map.geometry().size_y));
+  // Kinematic fingerprints stay as they were, so earlier stores resume.
+  if (o.plant != PlantKind::kKinematic) fp.add("plant", toString(o.plant));
   return fp;
 }
 
@@ -105,9 +109,12 @@ std::vector<Job> makeJobs(const std::vector<std::unique_ptr<PairContext>>& pairs
       task << std::setprecision(17) << t.start.x << ' ' << t.start.y << ' ' << t.start.yaw << ' '
            << t.goal.x << ' ' << t.goal.y << ' ' << t.goal.yaw;
       fp.add("task", task.str());
-      jobs.push_back(
-          {pc.get(), &t,
-           std::string(pc->map->spec->id) + "_" + pc->method->id + "_" + std::to_string(t.id), fp});
+      const std::string suffix =
+          o.plant == PlantKind::kKinematic ? "" : std::string("_") + toString(o.plant);
+      jobs.push_back({pc.get(), &t,
+                      std::string(pc->map->spec->id) + "_" + pc->method->id + "_" +
+                          std::to_string(t.id) + suffix,
+                      fp});
     }
   }
   return jobs;
@@ -120,8 +127,11 @@ TaskRecord runJob(const Job& job, const Table1Options& options, const ResultStor
       deriveSeed(options.seed, hashText(std::string(job.pair->map->spec->id) + "/" +
                                         job.pair->method->id + "/" + std::to_string(job.task->id)));
   MppiController controller(*job.pair->cost, params);
+  const MapContext& mc = *job.pair->map;
+  const auto plant = makePlant(options.plant, {&mc.map, &mc.solids, &mc.robot}, params.limits,
+                               job.task->start, options.follow.dt);
   const FollowResult f =
-      followTask(controller, job.pair->map->safety->validity(), *job.task, options.follow);
+      followTask(controller, mc.safety->validity(), *job.task, *plant, options.follow);
   TaskRecord r = makeRecord(job.pair->map->spec->id, job.pair->method->id, job.task->id, f);
   store.save(job.key, job.fingerprint, serialize(r));
   return r;

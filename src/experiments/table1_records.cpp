@@ -49,7 +49,7 @@ namespace {
 
 FollowStatus parseStatus(const std::string& s, const std::string& source) {
   for (FollowStatus st : {FollowStatus::kReached, FollowStatus::kTimeout, FollowStatus::kStuck,
-                          FollowStatus::kCollision})
+                          FollowStatus::kCollision, FollowStatus::kTipped})
     if (s == toString(st)) return st;
   throwInputError(source, "status", "unknown follow status", s);
 }

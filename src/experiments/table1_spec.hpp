@@ -52,10 +52,11 @@ std::optional<PaperCell> paperTable1(int authors_index, const std::string& metho
 struct MapContext {
   const MapSpec* spec = nullptr;
   ElevationMap map;
+  std::vector<SolidBox> solids;  ///< the scenario's static boxes (Bullet plant)
   std::vector<NavTask> tasks;
   std::vector<std::string> input_files;  ///< scenario, robot and data files the map came from
-  RobotParams robot;                      ///< the scenario's robot
-  std::unique_ptr<TerrainModel> safety;   ///< the robot with the paper's analysis and limits
+  RobotParams robot;                     ///< the scenario's robot
+  std::unique_ptr<TerrainModel> safety;  ///< the robot with the paper's analysis and limits
 };
 
 /// A (map, method) pair: the preset applied to the map's robot, its terrain and cost model.

@@ -29,22 +29,39 @@ const char* toString(FollowStatus status) {
       return "stuck";
     case FollowStatus::kCollision:
       return "collision";
+    case FollowStatus::kTipped:
+      return "tipped";
   }
   return "?";
 }
 
-FollowResult followTask(MppiController& controller, const PoseValidity& validity,
-                        const NavTask& task, const FollowOptions& options) {
-  options.validate();
+namespace {
+
+void requireOnMap(const PoseValidity& validity, const NavTask& task) {
   const GridGeometry& geometry = validity.map().geometry();
   const std::string source = "task " + toText(task.id);
   TERRANAV_REQUIRE(geometry.contains(task.start.position()), source, "start", "is off the map",
                    toText(task.start.x) + " " + toText(task.start.y));
   TERRANAV_REQUIRE(geometry.contains(task.goal.position()), source, "goal", "is off the map",
                    toText(task.goal.x) + " " + toText(task.goal.y));
+}
 
+}  // namespace
+
+FollowResult followTask(MppiController& controller, const PoseValidity& validity,
+                        const NavTask& task, const FollowOptions& options) {
+  options.validate();
+  requireOnMap(validity, task);
+  const auto plant =
+      makePlant(PlantKind::kKinematic, {}, controller.params().limits, task.start, options.dt);
+  return followTask(controller, validity, task, *plant, options);
+}
+
+FollowResult followTask(MppiController& controller, const PoseValidity& validity,
+                        const NavTask& task, Plant& sim, const FollowOptions& options) {
+  options.validate();
+  requireOnMap(validity, task);
   FollowResult result;
-  KinematicSimulator sim(DiffDriveModel(controller.params().limits), task.start, options.dt);
   StuckDetector stuck(options.stuck_window_steps, options.stuck_min_progress_m);
   result.control_time_s.reserve(static_cast<std::size_t>(options.max_steps));
   // Reference: the straight line from the current pose to the goal. The authors resample it
@@ -92,6 +109,11 @@ FollowResult followTask(MppiController& controller, const PoseValidity& validity
       ended = true;
       break;
     }
+    if (sim.failed()) {
+      status = FollowStatus::kTipped;
+      ended = true;
+      break;
+    }
   }
   if (!ended && goal_distance <= options.goal_tolerance_m) status = FollowStatus::kReached;
   if (status == FollowStatus::kTimeout && stuck.stuck()) status = FollowStatus::kStuck;
@@ -100,7 +122,10 @@ FollowResult followTask(MppiController& controller, const PoseValidity& validity
   result.safe = result.reached && result.unsafe_poses == 0;
   result.trajectory = sim.trajectory();
   result.steps = sim.steps();
-  result.sim_time_s = sim.time();
+  result.sim_time_s = sim.steps() * options.dt;
+  result.plant = sim.kind();
+  result.trajectory3d = sim.trajectory3d();
+  result.events = sim.events();
   result.path_length_m = pathLength(result.trajectory);
   result.final_distance_m = goal_distance;
   return result;

@@ -17,11 +17,13 @@ struct FollowRunOptions {
   std::string source_dir;  ///< repository root holding scenarios/controllers/
   std::string output;
   std::string csv;
+  std::string plant = "kinematic";  ///< kinematic or bullet (parsePlantKind)
   int task_id = 0;
   std::uint64_t seed = 1;
 };
 
-/// Follows the task, prints the outcome on `out` and writes the figure (and CSV).
+/// Follows the task, prints the outcome (and each physical event) on `out` and writes the
+/// figure (and CSV; with the Bullet plant also <csv stem>_3d.csv and <csv stem>_events.txt).
 void runFollow(const FollowRunOptions& options, std::ostream& out);
 
 }  // namespace terranav

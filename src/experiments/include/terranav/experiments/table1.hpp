@@ -32,6 +32,7 @@ struct Table1Options {
   bool resume = true;   ///< reuse finished tasks found in <output>/.runs/
   bool figures = true;  ///< write one PNG per map
   FollowOptions follow;
+  PlantKind plant = PlantKind::kKinematic;  ///< the Bullet plant keys its jobs <...>_bullet
   RunInfo run_info;  ///< command, revision, machine for the table's header (resumed is set)
 
   void validate() const;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "terranav/core/pose.hpp"
+#include "terranav/navigation/plant.hpp"
 #include "terranav/planners/local/mppi.hpp"
 #include "terranav/robot/pose_validity.hpp"
 #include "terranav/terrain/map_io.hpp"
@@ -32,9 +33,10 @@ enum class FollowStatus {
   kTimeout,    ///< max_steps used while still making progress
   kStuck,      ///< no progress over the stuck window (a local minimum)
   kCollision,  ///< the controller found every sample in collision and stopped the robot
+  kTipped,     ///< the plant tipped over or left the map (Bullet plant only)
 };
 
-/// Lower-case name ("reached", "timeout", "stuck", "collision").
+/// Lower-case name ("reached", "timeout", "stuck", "collision", "tipped").
 const char* toString(FollowStatus status);
 
 /// Everything a run produced.
@@ -51,11 +53,19 @@ struct FollowResult {
   std::string first_fault;             ///< fault of the first invalid pose ("" if none)
   int all_collision_steps = 0;         ///< control steps that returned the stop status
   std::vector<double> control_time_s;  ///< wall time of each control computation
+  PlantKind plant = PlantKind::kKinematic;
+  std::vector<PoseSample3> trajectory3d;  ///< executed 3D trajectory (Bullet plant)
+  std::vector<SimEvent> events;           ///< physical events (Bullet plant)
 };
 
 /// Runs one task with a controller. Throws InputError if the start or the goal is off the map
 /// (naming the task id); never throws inside the loop.
 FollowResult followTask(MppiController& controller, const PoseValidity& validity,
                         const NavTask& task, const FollowOptions& options = {});
+
+/// Same on a given plant, which must start at the task's start; the run also ends when the
+/// plant fails physically (FollowStatus::kTipped).
+FollowResult followTask(MppiController& controller, const PoseValidity& validity,
+                        const NavTask& task, Plant& plant, const FollowOptions& options = {});
 
 }  // namespace terranav
