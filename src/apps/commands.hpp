@@ -15,6 +15,8 @@ void addRenderCommand(CLI::App& app);
 void addAnalyzeCommand(CLI::App& app);
 /// `terranav follow`: one task with the MPPI path follower, rendered.
 void addFollowCommand(CLI::App& app);
+/// `terranav sim`: a task, the route or a path on the Bullet plant, with its events.
+void addSimCommand(CLI::App& app);
 /// `terranav bench table1`: the paper's Table 1 experiment; `command_line` (the program's
 /// arguments) goes into the provenance of its results.
 void addBenchTable1Command(CLI::App& app, const std::vector<std::string>& command_line);
