@@ -4,6 +4,7 @@
 #include <cmath>
 #include <thread>
 
+#include "terranav/core/checked.hpp"
 #include "terranav/core/error.hpp"
 #include "terranav/core/param_table.hpp"
 
@@ -38,6 +39,14 @@ const ParamTable<MppiParams>& mppiTable() {
           .check([](const MppiParams& p, const std::string& source) {
             TERRANAV_REQUIRE(p.threads <= p.batch_size, source, "threads",
                              "must be between 1 and batch_size", toText(p.threads));
+            // The rollout arrays are batch_size x time_steps per field: bounded before allocating.
+            SizeBudget::require(static_cast<double>(p.batch_size) * p.time_steps,
+                                sizeBudget().samples, "samples (batch_size x time_steps)", source,
+                                "batch_size");
+            SizeBudget::require(
+                static_cast<double>(p.batch_size) * p.time_steps * p.iteration_count,
+                20 * sizeBudget().samples, "samples (batch_size x time_steps x iteration_count)",
+                source, "iteration_count");
           });
   return table;
 }

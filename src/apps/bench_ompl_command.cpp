@@ -2,6 +2,7 @@
 // ompl_benchmark.hpp); this file parses its options.
 
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,12 +29,14 @@ void addBenchOmplCommand(CLI::App& app, const std::vector<std::string>& command_
   cmd->add_option("--planners", o.planners,
                   "Planner names, separated by spaces or commas (default: all registered)")
       ->delimiter(',');
-  cmd->add_option("--queries", o.queries, "Task pairs per map, spread over the task list")
-      ->capture_default_str();
-  cmd->add_option("--runs", o.runs, "Runs per sampling planner and query")->capture_default_str();
+  addIntegerOption(*cmd, "bench ompl", "--queries", o.queries, 1, sizeBudget().tasks,
+                   "Task pairs per map, spread over the task list");
+  addIntegerOption(*cmd, "bench ompl", "--runs", o.runs, 1, 100000,
+                   "Runs per sampling planner and query");
   cmd->add_option("--time-limit", o.time_limit_s, "Time limit per run, s")->capture_default_str();
   cmd->add_option("--objective", o.objective, "terrain or length")->capture_default_str();
-  cmd->add_option("--seed", o.seed, "OMPL seed, set once per run")->capture_default_str();
+  addIntegerOption(*cmd, "bench ompl", "--seed", o.seed, 0, kMaxSeed,
+                   "OMPL seed, set once per run");
   cmd->add_option("--output-dir", o.output_dir, "Output folder")->capture_default_str();
   cmd->add_option("--costs", o.costs,
                   "Controller preset (file or name) whose costs, Sock parameters and robot "

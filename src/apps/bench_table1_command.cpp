@@ -2,6 +2,7 @@
 // Slope-Traversability cost functions on the authors' maps and their procedural versions).
 
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,9 +34,12 @@ void addBenchTable1Command(CLI::App& app, const std::vector<std::string>& comman
          "--methods", o.methods,
          "Method ids, comma separated: " + io::joined(table1MethodIds(), ",") + " (default: all)")
       ->delimiter(',');
-  cmd->add_option("--tasks", o.tasks, "Run only the first N tasks of each map");
-  cmd->add_option("--threads", o.threads, "Worker threads (default: all cores)");
-  cmd->add_option("--seed", o.seed, "Base seed (per task: deriveSeed)");
+  addIntegerOption(*cmd, "bench table1", "--tasks", o.tasks, 0, sizeBudget().tasks,
+                   "Run only the first N tasks of each map (0: all)");
+  addIntegerOption(*cmd, "bench table1", "--threads", o.threads, 0, 1024,
+                   "Worker threads (0: all cores)");
+  addIntegerOption(*cmd, "bench table1", "--seed", o.seed, 0, kMaxSeed,
+                   "Base seed (per task: deriveSeed)");
   cmd->add_option("--output", o.output_dir, "Output folder")->capture_default_str();
   cmd->add_option("--source-dir", o.source_dir,
                   "Repository root holding scenarios/ (default: $TERRANAV_SOURCE_DIR or .)");

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <new>
 #include <sstream>
 #include <vector>
 
@@ -75,6 +76,37 @@ void printError(const std::string& message) {
   std::cerr << "terranav: " << oneLine(message) << std::endl;
 }
 
+std::string commandContext(const CLI::App& app) {
+  std::string text;
+  const CLI::App* current = &app;
+  for (auto subs = app.get_subcommands(); !subs.empty(); subs = current->get_subcommands()) {
+    current = subs.front();
+    text += (text.empty() ? "" : " ") + current->get_name();
+  }
+  for (const char* name : {"MAP_OR_SCENARIO", "CLOUD"}) {
+    const CLI::Option* input = current->get_option_no_throw(name);
+    if (input && input->count() > 0) return text + " " + input->results().front();
+  }
+  return text.empty() ? std::string("terranav") : text;
+}
+
+void addBudgetOption(CLI::App& app) {
+  app.add_option_function<std::string>(
+         "--budget",
+         [](const std::string& text) {
+           SizeBudget budget = sizeBudget();
+           budget.parse(text, "--budget");
+           setSizeBudget(budget);
+         },
+         "Raise (or lower) the size budget, e.g. cells=2e8,points=1e8 (keys: cells, points, "
+         "samples, tasks, bumps; defaults " +
+             std::to_string(SizeBudget{}.cells) + " cells, " + std::to_string(SizeBudget{}.points) +
+             " points, " + std::to_string(SizeBudget{}.samples) + " samples, " +
+             std::to_string(SizeBudget{}.tasks) + " tasks, " + std::to_string(SizeBudget{}.bumps) +
+             " bumps)")
+      ->type_name("KEY=N,...");
+}
+
 int runApp(CLI::App& app, int argc, char** argv) {
   // CLI11 reports a mistyped subcommand as "a subcommand is required"; name it instead.
   if (argc > 1 && argv[1][0] != '-') {
@@ -103,8 +135,14 @@ int runApp(CLI::App& app, int argc, char** argv) {
   } catch (const RunFailure& e) {
     printError(e.what());
     return kExitRunFailure;
+  } catch (const std::bad_alloc&) {
+    printError(commandContext(app) +
+               ": out of memory (raise the limit or use a smaller "
+               "input; terranav --budget bounds what one input may allocate)");
+    return kExitRunFailure;
   } catch (const std::exception& e) {
-    printError(e.what());
+    // Last resort: an error no layer named; name the command and its input at least.
+    printError(commandContext(app) + ": " + e.what());
     return kExitInputError;
   }
   return 0;

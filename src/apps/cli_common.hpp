@@ -15,6 +15,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "terranav/core/checked.hpp"
 #include "terranav/core/run_info.hpp"
 #include "terranav/core/statistics.hpp"
 #include "terranav/experiments/child_process.hpp"
@@ -42,6 +43,27 @@ CLI::Option* addInputArgument(CLI::App& command, std::string& path);
 /// Adds --authors-data DIR, defaulting to defaultAuthorsDataDir() (may be empty).
 CLI::Option* addAuthorsDataOption(CLI::App& command, std::string& dir);
 
+/// Adds an integer option (count, id, size, seed) read as text and converted by checkedInteger:
+/// values outside [lo, hi], fractions and NaN are InputErrors naming `command` and the option,
+/// never wrapped or truncated. `target` keeps its value when the option is absent.
+template <typename I>
+CLI::Option* addIntegerOption(CLI::App& cmd, const std::string& command, const std::string& name,
+                              I& target, long long lo, long long hi, const std::string& help) {
+  const std::string key = name.substr(0, name.find(','));
+  return cmd
+      .add_option_function<std::string>(
+          name,
+          [&target, command, key, lo, hi](const std::string& text) {
+            target = static_cast<I>(checkedInteger(text, lo, hi, command, key));
+          },
+          help + " (" + std::to_string(lo) + " to " + std::to_string(hi) + ")")
+      ->default_str(std::to_string(target))
+      ->type_name("N");
+}
+
+/// Largest seed accepted by the commands (seeds are non-negative; the OMPL seed is 32-bit).
+constexpr long long kMaxSeed = 4294967295LL;
+
 /// Parses comma-separated numbers ("1,2.5,-3"); InputError (naming command, option, text and
 /// `expected`) unless every item is a number and their count is one of `counts`.
 std::vector<double> parseNumberList(const std::string& text, const std::string& command,
@@ -62,6 +84,12 @@ RunInfo commandRunInfo(const std::vector<std::string>& args);
 
 /// Prints "terranav: <message>" as one line on stderr.
 void printError(const std::string& message);
+
+/// "<command> <input>" of the parsed command line, for errors no layer named.
+std::string commandContext(const CLI::App& app);
+
+/// Adds the program-wide --budget KEY=N,... option (SizeBudget) to the top-level app.
+void addBudgetOption(CLI::App& app);
 
 /// Parses and runs the app with the error policy above; returns the process exit code.
 int runApp(CLI::App& app, int argc, char** argv);

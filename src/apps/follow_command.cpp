@@ -1,6 +1,7 @@
 // terranav follow: one task of a scenario with an MPPI controller preset, rendered as a figure.
 
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,11 +19,13 @@ void addFollowCommand(CLI::App& app) {
       "follow", "Run one task with the MPPI path follower (authors' protocol) and render it");
   addInputArgument(*cmd, o->input);
   addAuthorsDataOption(*cmd, o->authors_data);
-  cmd->add_option("--task", o->task_id, "Task id")->required();
+  addIntegerOption(*cmd, "follow", "--task", o->task_id, 0, std::numeric_limits<int>::max(),
+                   "Task id")
+      ->required();
   cmd->add_option("--controller", o->controller,
                   "Controller preset file or name in scenarios/controllers (default: the "
                   "scenario's, else authors_sr)");
-  cmd->add_option("--seed", o->seed, "Noise seed")->capture_default_str();
+  addIntegerOption(*cmd, "follow", "--seed", o->seed, 0, kMaxSeed, "Noise seed");
   cmd->add_option("--output,-o", o->output, "PNG file (default: follow_<name>_task_<N>.png)");
   cmd->add_option("--csv", o->csv, "Also write the trajectory as CSV (x,y,yaw)");
   cmd->add_option("--source-dir", o->source_dir,

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   if (!command_line.empty()) command_line[0] = std::filesystem::path(argv[0]).filename().string();
   CLI::App app{"Navigation over uneven terrain on 2.5D elevation maps.", "terranav"};
   app.require_subcommand(1);
+  terranav::apps::addBudgetOption(app);
   terranav::apps::addRenderCommand(app);
   terranav::apps::addAnalyzeCommand(app);
   terranav::apps::addFollowCommand(app);

@@ -2,6 +2,7 @@
 // parses its options.
 
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,11 +27,12 @@ void addMapCommand(CLI::App& app, const std::vector<std::string>& command_line) 
       "with the ground truth");
   addInputArgument(*cmd, o.input);
   addAuthorsDataOption(*cmd, o.authors_data);
-  cmd->add_option("--task", o.task_id, "Drive this task's line (default: the first task)");
+  addIntegerOption(*cmd, "map", "--task", o.task_id, 0, std::numeric_limits<int>::max(),
+                   "Drive this task's line (default: the first task)");
   cmd->add_option("--start", state->start, "Start x,y instead of a task");
   cmd->add_option("--goal", state->goal, "Goal x,y instead of a task");
-  cmd->add_option("--scans", o.scans, "Depth scans, evenly spaced from start to goal")
-      ->capture_default_str();
+  addIntegerOption(*cmd, "map", "--scans", o.scans, 1, 100000,
+                   "Depth scans, evenly spaced from start to goal");
   cmd->add_option("--camera-height", o.camera_height_m, "Camera height above the ground, m")
       ->capture_default_str();
   cmd->add_option("--camera-pitch", o.camera_pitch_rad, "Camera pitch, rad (positive: down)")
@@ -38,7 +40,7 @@ void addMapCommand(CLI::App& app, const std::vector<std::string>& command_line) 
   cmd->add_option("--motion-sigma", o.motion_sigma_m,
                   "Odometry height drift between scans (sigma), m")
       ->capture_default_str();
-  cmd->add_option("--seed", o.seed, "Seed of the sensor noise")->capture_default_str();
+  addIntegerOption(*cmd, "map", "--seed", o.seed, 0, kMaxSeed, "Seed of the sensor noise");
   cmd->add_option("--output,-o", o.output, "Write the fused map (.asc, .png + .yaml or .xml)");
   cmd->add_option("--png", o.png, "Render the fused map into this PNG");
   cmd->add_option("--summary", o.summary, "Write a Markdown summary with provenance");

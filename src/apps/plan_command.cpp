@@ -2,6 +2,7 @@
 // planning_run.hpp); this file parses its options.
 
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -29,12 +30,13 @@ void addPlanCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--start", state->start, "Start x,y[,yaw] in metres / radians");
   cmd->add_option("--goal", state->goal, "Goal x,y[,yaw]");
-  cmd->add_option("--task", o.task_id, "Use this task of the scenario instead of --start/--goal");
+  addIntegerOption(*cmd, "plan", "--task", o.task_id, 0, std::numeric_limits<int>::max(),
+                   "Use this task of the scenario instead of --start/--goal");
   cmd->add_option("--time-limit", o.time_limit_s, "Planner time limit, s")->capture_default_str();
   cmd->add_option("--objective", o.objective, "terrain or length")->capture_default_str();
   cmd->add_option("--planner-params", o.params_file,
                   "YAML file {planner: {parameter: value}} of OMPL planner parameters");
-  cmd->add_option("--seed", o.seed, "OMPL seed (set once per process)")->capture_default_str();
+  addIntegerOption(*cmd, "plan", "--seed", o.seed, 0, kMaxSeed, "OMPL seed (set once per process)");
   o.source_dir = sourceDirDefault();
   cmd->add_option("--costs", o.costs,
                   "Controller preset (file or name) whose costs, Sock parameters and robot "

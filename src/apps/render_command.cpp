@@ -2,6 +2,7 @@
 // hillshade, colour bar, metre axes) with optional overlays.
 
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,9 +25,8 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_flag("--untraversable", o->untraversable,
                 "Overlay untraversable cells (terrain analysis with default parameters)");
   cmd->add_flag("--tasks", o->tasks, "Mark the start (green) and goal (red) of every task");
-  cmd->add_option("--task", o->task_id, "Mark only the task with this id")
-      ->type_name("N")
-      ->check(CLI::NonNegativeNumber);
+  addIntegerOption(*cmd, "render", "--task", o->task_id, 0, std::numeric_limits<int>::max(),
+                   "Mark only the task with this id");
   cmd->add_option("--path", o->paths,
                   "Path CSV (header line, columns x,y[,yaw]); repeat for several paths")
       ->type_name("CSV")

@@ -1,6 +1,7 @@
 #include "terranav/core/yaml_config.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 
 namespace terranav {
@@ -8,19 +9,57 @@ namespace terranav {
 ConfigNode::ConfigNode(YAML::Node node, std::string source, std::string path)
     : node_(std::move(node)), source_(std::move(source)), path_(std::move(path)) {}
 
+namespace {
+
+// yaml-cpp accepts a key given twice (the first wins) and keys that are lists or mappings;
+// both are errors here, found once for the whole document.
+void checkKeys(const YAML::Node& node, const std::string& source, const std::string& path) {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i)
+      checkKeys(node[i], source, path + "[" + std::to_string(i) + "]");
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::vector<std::string> seen;
+  for (const auto& item : node) {
+    if (!item.first.IsScalar())
+      throwInputError(source, path.empty() ? "key" : path,
+                      "keys must be plain names, not lists or mappings",
+                      "line " + std::to_string(item.first.Mark().line + 1));
+    const std::string key = item.first.Scalar();
+    const std::string key_path = path.empty() ? key : path + "." + key;
+    if (std::find(seen.begin(), seen.end(), key) != seen.end())
+      throwInputError(source, key_path, "key given twice in one mapping", key);
+    seen.push_back(key);
+    checkKeys(item.second, source, key_path);
+  }
+}
+
+ConfigNode checked(YAML::Node root, const std::string& source) {
+  checkKeys(root, source, "");
+  return ConfigNode(std::move(root), source);
+}
+
+}  // namespace
+
 ConfigNode ConfigNode::loadFile(const std::string& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throwInputError(file, "", "is a folder; expected a YAML file");
   std::ifstream in(file);
   if (!in) throwInputError(file, "", "cannot open file");
   try {
-    return ConfigNode(YAML::LoadFile(file), file);
+    return checked(YAML::LoadFile(file), file);
   } catch (const YAML::Exception& e) {
     throwInputError(file, "line " + std::to_string(e.mark.line + 1), "YAML syntax error: " + e.msg);
+  } catch (const std::ios_base::failure& e) {
+    throwInputError(file, "", std::string("cannot read the file: ") + e.what());
   }
 }
 
 ConfigNode ConfigNode::parse(const std::string& text, const std::string& source) {
   try {
-    return ConfigNode(YAML::Load(text), source);
+    return checked(YAML::Load(text), source);
   } catch (const YAML::Exception& e) {
     throwInputError(source, "line " + std::to_string(e.mark.line + 1),
                     "YAML syntax error: " + e.msg);

@@ -99,9 +99,12 @@ void exportLayers(const AnalyzeOptions& o, const std::string& name, const Elevat
       {"step_height_m", layers.step_height_m, "heat", "step height [m]", std::nullopt},
   };
   const Eigen::MatrixXf relief = viz::reliefShading(map.elevation(), map.resolution());
+  // Every layer is encoded before any file is written, then all are renamed together.
+  AtomicFileSet files;
+  std::vector<std::string> bases;
   for (const auto& layer : exported) {
     const std::string base = (fs::path(o.export_dir) / layer.name).string();
-    saveAsciiGridLayer(layer.values, map.geometry(), base + ".asc");
+    files.add(base + ".asc", encodeAsciiGridLayer(layer.values, map.geometry(), base + ".asc"));
     viz::LayerFigureSpec spec;
     spec.title = name + ": " + layer.name;
     spec.colour_bar_label = layer.label;
@@ -111,9 +114,11 @@ void exportLayers(const AnalyzeOptions& o, const std::string& name, const Elevat
     // Only the elevation is hillshaded; the analysis layers keep their exact colours.
     viz::Figure figure = viz::layerFigure(layer.values, map.geometry(), spec,
                                           layer.name == "elevation" ? &relief : nullptr);
-    figure.writePng(base + ".png");
-    out << "  wrote " << base << ".asc, " << base << ".png\n";
+    files.add(base + ".png", figure.encodePng());
+    bases.push_back(base);
   }
+  files.commit();
+  for (const std::string& base : bases) out << "  wrote " << base << ".asc, " << base << ".png\n";
   if (infinite > 0) {
     out << "  note: distance_to_untraversable_m is +inf in " << infinite
         << " cells (no untraversable cell reachable), written as NODATA\n";
@@ -164,8 +169,7 @@ void runAnalyze(const AnalyzeOptions& options, std::ostream& out) {
                     std::to_string(g.cellCount()) + " cells)"},
       {"parameters", "radius " + fixed(o.params.footprint_radius_m, 3) + " m (" +
                          (o.radius_m ? std::string("--radius") : "robot " + scenario.robot.name) +
-                         "), delta " +
-                         fixed(o.params.sock_delta_m, 3) + " m (" +
+                         "), delta " + fixed(o.params.sock_delta_m, 3) + " m (" +
                          std::to_string(o.params.sockDeltaCells(g.resolution)) +
                          " cells), lambda " + fixed(o.params.sock_lambda, 3) + ", alpha " +
                          fixed(o.params.sock_alpha, 3)},

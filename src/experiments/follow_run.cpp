@@ -28,6 +28,7 @@ std::string resolvePreset(const FollowRunOptions& o, const Scenario& scenario) {
 }  // namespace
 
 void runFollow(const FollowRunOptions& o, std::ostream& out) {
+  if (!o.output.empty()) viz::requirePngPath(o.output, "follow", "--output");
   const Scenario scenario = loadInput(o.input, o.authors_data);
   const NavTask* task = &findTask(scenario, o.input, o.task_id);
   const ControllerPreset preset = loadControllerPreset(resolvePreset(o, scenario));

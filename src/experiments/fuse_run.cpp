@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "terranav/core/checked.hpp"
 #include "terranav/core/error.hpp"
 #include "terranav/experiments/input.hpp"
 #include "terranav/mapping/elevation_mapper.hpp"
@@ -17,9 +18,6 @@
 
 namespace terranav {
 namespace {
-
-/// Larger maps are refused: at 8 bytes a cell this is 800 MB.
-constexpr long kMaxCells = 100'000'000;
 
 // Cells covering every finite point of the clouds, aligned to multiples of the resolution.
 GridGeometry boundingGeometry(const std::vector<PointCloud>& clouds, double resolution) {
@@ -37,10 +35,10 @@ GridGeometry boundingGeometry(const std::vector<PointCloud>& clouds, double reso
   g.resolution = resolution;
   g.origin = (lo / resolution).array().floor().matrix() * resolution;
   const Eigen::Vector2d cells = ((hi - g.origin) / resolution).array().floor() + 1.0;
-  TERRANAV_REQUIRE(cells.x() * cells.y() <= static_cast<double>(kMaxCells), "fuse", "--resolution",
-                   "the clouds span " + toText(cells.x()) + " x " + toText(cells.y()) +
-                       " cells, more than " + toText(kMaxCells) + "; use coarser cells",
-                   toText(resolution));
+  // The one cell budget of every map, checked in double before the casts below.
+  GridGeometry::checkSize(cells.x(), cells.y(), "fuse",
+                          "--resolution (the clouds span " + toText(cells.x()) + " x " +
+                              toText(cells.y()) + " cells; use coarser cells)");
   g.size_x = static_cast<int>(cells.x());
   g.size_y = static_cast<int>(cells.y());
   return g;
@@ -49,10 +47,10 @@ GridGeometry boundingGeometry(const std::vector<PointCloud>& clouds, double reso
 }  // namespace
 
 void runFuse(const FuseOptions& o, std::ostream& out) {
+  if (!o.png.empty()) viz::requirePngPath(o.png, "fuse", "--png");
   TERRANAV_REQUIRE(std::isfinite(o.resolution_m) && o.resolution_m > 0.0, "fuse", "--resolution",
                    "must be positive", toText(o.resolution_m));
-  TERRANAV_REQUIRE(o.max_points > 0, "fuse", "--max-points", "must be positive",
-                   toText(o.max_points));
+  checkedInteger(static_cast<double>(o.max_points), 1, sizeBudget().points, "fuse", "--max-points");
   std::optional<Eigen::Vector3d> sensor;
   if (!o.sensor.empty()) {
     TERRANAV_REQUIRE(o.sensor.size() == 3, "fuse", "--sensor", "expected x,y,z in metres",
@@ -68,7 +66,7 @@ void runFuse(const FuseOptions& o, std::ostream& out) {
   }
   ElevationMapperParams params;
   if (!o.mapper_params.empty()) params = loadElevationMapperParams(o.mapper_params);
-  if (o.max_range_m >= 0.0) {
+  if (!(o.max_range_m < 0.0)) {  // given (NaN included: validate refuses it)
     params.max_range_m = o.max_range_m;
     params.validate("--max-range");
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
@@ -160,6 +161,10 @@ void MappingRunOptions::validate() const {
   const char* cmd = "map";
   TERRANAV_REQUIRE(scans >= 1 && scans <= 10000, cmd, "--scans", "must be between 1 and 10000",
                    toText(scans));
+  // The help promises an existing folder; the cloud writer would otherwise create it.
+  std::error_code ec;
+  TERRANAV_REQUIRE(clouds_dir.empty() || std::filesystem::is_directory(clouds_dir, ec), cmd,
+                   "--save-clouds", "must be an existing folder", clouds_dir);
   TERRANAV_REQUIRE(std::isfinite(camera_height_m) && camera_height_m > 0.0, cmd, "--camera-height",
                    "must be positive", toText(camera_height_m));
   TERRANAV_REQUIRE(std::isfinite(camera_pitch_rad) && std::abs(camera_pitch_rad) < M_PI / 2, cmd,
@@ -170,6 +175,7 @@ void MappingRunOptions::validate() const {
 
 void runMapping(const MappingRunOptions& o, std::ostream& out) {
   o.validate();
+  if (!o.png.empty()) viz::requirePngPath(o.png, "map", "--png");
   const Scenario scenario = loadInput(o.input, o.authors_data);
   const ElevationMap& truth = scenario.map;
   Pose2 start, goal;

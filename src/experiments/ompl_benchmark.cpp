@@ -12,11 +12,12 @@
 
 #include "ompl_benchmark_report.hpp"
 #include "terranav/core/atomic_file.hpp"
+#include "terranav/core/checked.hpp"
 #include "terranav/core/error.hpp"
 #include "terranav/experiments/child_process.hpp"
 #include "terranav/experiments/input.hpp"
-#include "terranav/navigation/run_setup.hpp"
 #include "terranav/experiments/result_store.hpp"
+#include "terranav/navigation/run_setup.hpp"
 #include "terranav/planners/global/global_planner.hpp"
 #include "terranav/planners/global/ompl/ompl_tools.hpp"
 #include "terranav/viz/path_csv.hpp"
@@ -50,9 +51,11 @@ std::vector<NavTask> pickQueries(const TerrainPlanningContext& ctx,
     const auto c = grid.geometry.cellAt(p.position());
     return c && grid.free(c->ix, c->iy);
   };
-  const int n = static_cast<int>(tasks.size());
-  for (int k = 0; k < count && n > 0; ++k)
-    for (int i = k * n / count; i < (k + 1) * n / count; ++i)
+  // More queries than tasks picks every task; long long keeps k * n from overflowing.
+  const long long n = static_cast<long long>(tasks.size());
+  const long long m = std::min<long long>(count, n);
+  for (long long k = 0; k < m; ++k)
+    for (long long i = k * n / m; i < (k + 1) * n / m; ++i)
       if (ok(tasks[i].start) && ok(tasks[i].goal)) {
         out.push_back(tasks[i]);
         break;
@@ -62,7 +65,8 @@ std::vector<NavTask> pickQueries(const TerrainPlanningContext& ctx,
 
 /// The --costs preset file, or "" for the built-in costs.
 std::string costsFile(const OmplBenchmarkOptions& o) {
-  return o.costs.empty() ? "" : controllerPresetPath(o.costs, o.source_dir, "bench ompl", "--costs");
+  return o.costs.empty() ? ""
+                         : controllerPresetPath(o.costs, o.source_dir, "bench ompl", "--costs");
 }
 
 // Everything that changes an experiment's rows: the build, the input files, the map's content
@@ -258,8 +262,7 @@ OmplBenchmarkOptions resolved(const OmplBenchmarkOptions& in) {
 void OmplBenchmarkOptions::validate() const {
   TERRANAV_REQUIRE(runs > 0, "bench ompl", "--runs", "must be positive", toText(runs));
   TERRANAV_REQUIRE(queries > 0, "bench ompl", "--queries", "must be positive", toText(queries));
-  TERRANAV_REQUIRE(std::isfinite(time_limit_s) && time_limit_s > 0, "bench ompl", "--time-limit",
-                   "must be positive", toText(time_limit_s));
+  checkedDuration(time_limit_s, "bench ompl", "--time-limit");
   checkObjectiveName(objective, "bench ompl --objective");
   const std::vector<std::string>& names = registeredPlannerNames();
   for (const auto& p : planners)

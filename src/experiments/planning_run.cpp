@@ -6,6 +6,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "terranav/core/checked.hpp"
 #include "terranav/core/error.hpp"
 #include "terranav/core/yaml_config.hpp"
 #include "terranav/experiments/child_process.hpp"
@@ -86,8 +87,7 @@ PlanRequest makeRequest(const PlanningRunOptions& o, const Scenario& scenario) {
   request.planner = o.planner;
   request.time_limit_s = o.time_limit_s;
   request.objective = o.objective;
-  TERRANAV_REQUIRE(std::isfinite(o.time_limit_s) && o.time_limit_s > 0, "plan", "--time-limit",
-                   "must be positive", toText(o.time_limit_s));
+  checkedDuration(o.time_limit_s, "plan", "--time-limit");
   if (o.task_id >= 0) {
     TERRANAV_REQUIRE(!o.line_given, "plan", "--task", "give either --task or --start/--goal",
                      toText(o.task_id));
@@ -162,6 +162,7 @@ void writeFigure(const std::string& name, const Scenario& scenario,
 void runPlanning(const PlanningRunOptions& o, std::ostream& out) {
   setOmplLogLevel(OmplLogLevel::kWarn);
   setOmplSeed(o.seed);
+  if (!o.png.empty()) viz::requirePngPath(o.png, "plan", "--png");
   const Scenario scenario = loadInput(o.input, o.authors_data);
   PlanRequest request = makeRequest(o, scenario);
   std::unique_ptr<ConfigNode> all_params, params;
@@ -173,7 +174,8 @@ void runPlanning(const PlanningRunOptions& o, std::ostream& out) {
     request.planner_params = params.get();
   }
   const TerrainSetup setup = scenarioTerrainSetup(
-      scenario, o.costs.empty() ? "" : controllerPresetPath(o.costs, o.source_dir, "plan", "--costs"));
+      scenario,
+      o.costs.empty() ? "" : controllerPresetPath(o.costs, o.source_dir, "plan", "--costs"));
   const TerrainPlanningContext context(scenario.map, setup);
   if (all_params) checkPlannerParams(context, *all_params);
   const PlanResult r = planInChildProcess(context, request);

@@ -39,9 +39,10 @@ std::unique_ptr<MapContext> loadMap(const MapSpec& spec, const Table1Options& op
   auto mc = std::make_unique<MapContext>();
   mc->spec = &spec;
   if (spec.authors_index > 0)
-    TERRANAV_REQUIRE(have_authors, "bench table1", "--authors-data",
-                     "map " + std::string(spec.id) + " needs the authors' folder (with data/map_1.xml)",
-                     options.authors_data_dir);
+    TERRANAV_REQUIRE(
+        have_authors, "bench table1", "--authors-data",
+        "map " + std::string(spec.id) + " needs the authors' folder (with data/map_1.xml)",
+        options.authors_data_dir);
   ScenarioContext context;
   context.authors_data_dir = options.authors_data_dir;
   mc->input_files = {options.source_dir + "/scenarios/" + spec.scenario};
@@ -120,8 +121,13 @@ TaskRecord runJob(const Job& job, const Table1Options& options, const ResultStor
       deriveSeed(options.seed, hashText(std::string(job.pair->map->spec->id) + "/" +
                                         job.pair->method->id + "/" + std::to_string(job.task->id)));
   MppiController controller(*job.pair->cost, params);
-  const FollowResult f =
-      followTask(controller, job.pair->map->safety->validity(), *job.task, options.follow);
+  FollowResult f;
+  try {
+    f = followTask(controller, job.pair->map->safety->validity(), *job.task, options.follow);
+  } catch (const InputError& e) {
+    // followTask knows the task, not the file it came from: name the scenario here.
+    throw InputError(job.pair->map->input_files.front() + ": " + e.what());
+  }
   TaskRecord r = makeRecord(job.pair->map->spec->id, job.pair->method->id, job.task->id, f);
   store.save(job.key, job.fingerprint, serialize(r));
   return r;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "terranav/core/atomic_file.hpp"
+#include "terranav/core/checked.hpp"
 #include "terranav/core/error.hpp"
 #include "terranav/core/text_io.hpp"
 
@@ -15,6 +16,9 @@ namespace terranav {
 namespace {
 
 std::string lineKey(long line) { return "line " + std::to_string(line); }
+
+// Values per data row: far above any real PCD layout, small enough to sum without overflow.
+constexpr long long kMaxColumns = 1'000'000;
 
 // Appends one point, enforcing the size limit.
 void addPoint(std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& p,
@@ -50,6 +54,23 @@ PointCloud loadXyz(std::istream& in, const std::string& path, long max_points) {
     addPoint(points, p, path, max_points);
   }
   return finish(points, path);
+}
+
+// Values per data row; column[k] receives the column of x, y, z. Summed in long long and
+// bounded: COUNT entries near INT_MAX would overflow an int total.
+int dataColumns(const std::vector<std::string>& fields, const std::vector<int>& counts,
+                const std::string& path, int column[3]) {
+  long long total = 0;
+  for (std::size_t f = 0; f < fields.size(); ++f) {
+    for (int k = 0; k < 3; ++k)
+      if (fields[f] == std::string(1, static_cast<char>('x' + k)))
+        column[k] = static_cast<int>(total);
+    total += counts[f];
+    checkedIntFrom(total, path, "COUNT (values per row)", 1, kMaxColumns);
+  }
+  TERRANAV_REQUIRE(column[0] >= 0 && column[1] >= 0 && column[2] >= 0, path, "FIELDS",
+                   "must include x, y and z", io::joined(fields));
+  return static_cast<int>(total);
 }
 
 PointCloud loadPcd(std::istream& in, const std::string& path, long max_points) {
@@ -99,17 +120,11 @@ PointCloud loadPcd(std::istream& in, const std::string& path, long max_points) {
   TERRANAV_REQUIRE(counts.size() == fields.size(), path, "COUNT",
                    "needs one entry per field of FIELDS", toText(counts.size()));
   TERRANAV_REQUIRE(declared >= 0, path, "POINTS", "the header does not say how many points", "");
-  // Column of x, y and z in a data row.
-  int column[3] = {-1, -1, -1}, columns = 0;
-  for (std::size_t f = 0; f < fields.size(); ++f) {
-    for (int k = 0; k < 3; ++k)
-      if (fields[f] == std::string(1, static_cast<char>('x' + k))) column[k] = columns;
-    columns += counts[f];
-  }
-  TERRANAV_REQUIRE(column[0] >= 0 && column[1] >= 0 && column[2] >= 0, path, "FIELDS",
-                   "must include x, y and z", io::joined(fields));
+  int column[3] = {-1, -1, -1};
+  const int columns = dataColumns(fields, counts, path, column);
   std::vector<Eigen::Vector3f> points;
-  points.reserve(static_cast<std::size_t>(std::min(declared, max_points)));
+  SizeBudget::require(static_cast<double>(declared), max_points, "points", path, "POINTS");
+  points.reserve(static_cast<std::size_t>(declared));
   while (std::getline(in, line)) {
     ++n;
     const auto tokens = io::splitWhitespace(line);

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "terranav/core/checked.hpp"
 #include "terranav/core/error.hpp"
 #include "terranav/core/random.hpp"
 #include "terranav/core/text_io.hpp"
@@ -42,6 +43,15 @@ Box2 readRegion(const ConfigNode& node, const std::string& key) {
   node.check(box.min.x() <= box.max.x() && box.min.y() <= box.max.y(), key,
              "expected xmin <= xmax and ymin <= ymax");
   return box;
+}
+
+// A whole number of at least lo under the budget `limit` (named `what` in the error).
+int budgetedCount(const ConfigNode& node, const std::string& key, long long lo, long long limit,
+                  const char* what) {
+  const double value = node.require<double>(key);
+  if (std::isfinite(value) && value > static_cast<double>(limit))
+    SizeBudget::require(value, limit, what, node.source(), node.keyPath(key));
+  return checkedInt(value, node.source(), node.keyPath(key), lo, limit);
 }
 
 double readPositive(const ConfigNode& node, const std::string& key) {
@@ -112,14 +122,18 @@ void applyPrimitive(ElevationMap& map, const ConfigNode& node, std::uint64_t see
             readCombine(node, type == "box" ? HeightCombine::kMax : HeightCombine::kAdd));
   } else if (type == "bumps") {
     node.allowOnly({"type", "combine", "count", "amplitude", "radius", "region", "seed"});
-    const int count = node.require<int>("count");
-    node.check(count >= 0, "count", "must not be negative");
+    const int count = budgetedCount(node, "count", 0, sizeBudget().bumps, "bumps");
     const auto amplitude = node.sequence("amplitude");
     node.check(amplitude.size() == 2, "amplitude", "expected [min, max]");
     const auto radius = node.sequence("radius");
     node.check(radius.size() == 2, "radius", "expected [min, max] (Gaussian sigma, m)");
     const double r0 = radius[0].as<double>(), r1 = radius[1].as<double>();
     node.check(r0 > 0.0 && r1 >= r0, "radius", "expected 0 < min <= max");
+    // Each bump visits the cells of its 8-sigma square (at most the map): bound the total work.
+    const double side = std::min(8.0 * r1 / map.resolution() + 1.0,
+                                 static_cast<double>(std::max(map.sizeX(), map.sizeY())));
+    SizeBudget::require(count * side * side, 20 * sizeBudget().cells,
+                        "cells (count x cells per bump)", node.source(), node.keyPath("count"));
     const double a0 = amplitude[0].as<double>(), a1 = amplitude[1].as<double>();
     node.check(a1 >= a0, "amplitude", "expected min <= max");
     const Box2 region = node.has("region") ? readRegion(node, "region") : whole;
@@ -147,13 +161,20 @@ GridGeometry readGridGeometry(const ConfigNode& terrain) {
   terrain.check(size.x() > 0.0 && size.y() > 0.0, "size", "expected positive [x_m, y_m]");
   GridGeometry g;
   g.resolution = readPositive(terrain, "resolution");
+  terrain.check(
+      g.resolution >= kMinResolutionM && g.resolution <= kMaxResolutionM, "resolution",
+      "must be from " + toText(kMinResolutionM) + " to " + toText(kMaxResolutionM) + " m");
   const double nx = size.x() / g.resolution, ny = size.y() / g.resolution;
+  // Checked in double before the casts below and before any cell is allocated.
+  GridGeometry::checkSize(std::max(1.0, std::round(nx)), std::max(1.0, std::round(ny)),
+                          terrain.source(), terrain.keyPath("size"));
   g.size_x = static_cast<int>(std::lround(nx));
   g.size_y = static_cast<int>(std::lround(ny));
   terrain.check(g.size_x >= 1 && g.size_y >= 1 && std::abs(nx - g.size_x) < 1e-6 * nx &&
                     std::abs(ny - g.size_y) < 1e-6 * ny,
                 "size", "must be a whole multiple of the resolution");
   g.origin = terrain.has("origin") ? readVec2(terrain, "origin") : Eigen::Vector2d(-0.5 * size);
+  g.validate(terrain.source() + ": " + terrain.path());
   return g;
 }
 
@@ -175,7 +196,17 @@ ElevationMap buildTerrain(const ConfigNode& terrain, const std::string& base_dir
   }
   if (terrain.has("primitives")) {
     const auto primitives = terrain.sequence("primitives");
-    for (std::size_t i = 0; i < primitives.size(); ++i) applyPrimitive(map, primitives[i], seed, i);
+    for (std::size_t i = 0; i < primitives.size(); ++i) {
+      applyPrimitive(map, primitives[i], seed, i);
+      // Huge slopes or amplitudes overflow float heights: refuse them at the primitive.
+      const float* z = map.elevation().data();
+      const bool ok = std::all_of(z, z + map.elevation().size(), [](float v) {
+        return std::isnan(v) || std::abs(v) <= kMaxExtentM;
+      });
+      primitives[i].check(ok, "type",
+                          "makes heights beyond " + toText(kMaxExtentM) +
+                              " m (or infinite); use smaller slopes, heights or amplitudes");
+    }
   }
   return map;
 }
@@ -240,11 +271,16 @@ bool acceptablePlacement(const ElevationMap& map, const Eigen::Vector2d& p, doub
   const auto cell = map.geometry().cellAt(p);
   if (!cell || !map.isKnown(cell->ix, cell->iy)) return false;
   if (radius <= 0.0) return true;
-  const int reach = static_cast<int>(std::ceil(radius / map.resolution())) + 1;
+  // The disk's cell range, clamped to the map in double before the casts.
+  const GridGeometry& g = map.geometry();
+  const double reach = std::ceil(radius / g.resolution) + 1.0;
+  const int x0 = clampedIndex(cell->ix - reach, 0, g.size_x - 1);
+  const int x1 = clampedIndex(cell->ix + reach, 0, g.size_x - 1);
+  const int y0 = clampedIndex(cell->iy - reach, 0, g.size_y - 1);
+  const int y1 = clampedIndex(cell->iy + reach, 0, g.size_y - 1);
   float lo = map.at(cell->ix, cell->iy), hi = lo;
-  for (int iy = cell->iy - reach; iy <= cell->iy + reach; ++iy)
-    for (int ix = cell->ix - reach; ix <= cell->ix + reach; ++ix) {
-      if (!map.geometry().contains(CellIndex{ix, iy})) continue;
+  for (int iy = y0; iy <= y1; ++iy)
+    for (int ix = x0; ix <= x1; ++ix) {
       if ((map.geometry().cellCenter({ix, iy}) - p).norm() > radius) continue;
       if (!map.isKnown(ix, iy)) return false;
       lo = std::min(lo, map.at(ix, iy));
@@ -257,8 +293,7 @@ std::vector<NavTask> generateTasks(const ConfigNode& gen, const ElevationMap& ma
                                    std::uint64_t scenario_seed) {
   gen.allowOnly({"count", "seed", "start_region", "goal_region", "min_distance", "heading",
                  "clearance_radius", "max_height_spread"});
-  const int count = gen.require<int>("count");
-  gen.check(count >= 1, "count", "must be at least 1");
+  const int count = budgetedCount(gen, "count", 1, sizeBudget().tasks, "tasks");
   std::uint64_t seed = deriveSeed(scenario_seed, kTaskSeedStream);
   gen.read("seed", seed);
   const Box2 start_region = readRegion(gen, "start_region");
@@ -281,7 +316,15 @@ std::vector<NavTask> generateTasks(const ConfigNode& gen, const ElevationMap& ma
   double radius = 0.0, max_spread = 0.0;
   gen.read("clearance_radius", radius);
   gen.read("max_height_spread", max_spread);
-  gen.check(radius >= 0.0, "clearance_radius", "must not be negative");
+  const double diagonal = (map.geometry().maxCorner() - map.geometry().origin).norm();
+  gen.check(radius >= 0.0 && radius <= diagonal, "clearance_radius",
+            "expected 0 to the map's diagonal (" + toText(diagonal) + " m)");
+  // Every draw checks up to the disk's cells: bound the generator's worst-case work.
+  const double disk = std::min(M_PI * std::pow(radius / map.resolution() + 2.0, 2),
+                               static_cast<double>(map.geometry().cellCount()));
+  SizeBudget::require(2.0 * count * disk, 20 * sizeBudget().cells,
+                      "cells (count x cells in the clearance disk)", gen.source(),
+                      gen.keyPath("clearance_radius"));
   gen.check(max_spread >= 0.0, "max_height_spread", "must not be negative");
   if (radius == 0.0) max_spread = std::numeric_limits<double>::infinity();
   gen.check(!gen.has("max_height_spread") || radius > 0.0, "max_height_spread",
@@ -338,6 +381,14 @@ std::vector<NavTask> readTasks(const ConfigNode& node, const ElevationMap& map,
   } else {
     tasks = generateTasks(node.child("generate"), map, seed);
   }
+  SizeBudget::require(static_cast<double>(tasks.size()), sizeBudget().tasks, "tasks", node.source(),
+                      node.path());
+  std::vector<int> ids;
+  for (const NavTask& t : tasks) ids.push_back(t.id);
+  std::sort(ids.begin(), ids.end());
+  const auto twice = std::adjacent_find(ids.begin(), ids.end());
+  TERRANAV_REQUIRE(twice == ids.end(), node.source(), node.path(), "task id given twice",
+                   twice == ids.end() ? "" : std::to_string(*twice));
   for (const NavTask& t : tasks)
     for (const Pose2* p : {&t.start, &t.goal})
       TERRANAV_REQUIRE(map.geometry().contains(p->position()), node.source(),

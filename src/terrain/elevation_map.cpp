@@ -15,12 +15,24 @@ ElevationMap::ElevationMap(const GridGeometry& geometry) : geometry_(geometry) {
   variance_ = Eigen::MatrixXf::Zero(geometry.size_x, geometry.size_y);
 }
 
-ElevationMap::ElevationMap(const GridGeometry& geometry, Eigen::MatrixXf elevation)
+ElevationMap::ElevationMap(const GridGeometry& geometry, Eigen::MatrixXf elevation,
+                           const std::string& source)
     : geometry_(geometry), elevation_(std::move(elevation)) {
-  geometry_.validate("elevation map");
+  geometry_.validate(source);
   TERRANAV_REQUIRE(elevation_.rows() == geometry.size_x && elevation_.cols() == geometry.size_y,
                    "elevation map", "elevation", "layer size differs from the geometry",
                    toText(elevation_.rows()) + "x" + toText(elevation_.cols()));
+  // NaN means unknown; an infinite or astronomic height is never a measurement, and would turn
+  // slopes and costs into inf and NaN downstream.
+  const float limit = static_cast<float>(kMaxExtentM);
+  const float* z = elevation_.data();
+  const float* bad = std::find_if(z, z + elevation_.size(), [limit](float v) {
+    return !std::isnan(v) && !(std::abs(v) <= limit);
+  });
+  TERRANAV_REQUIRE(
+      bad == z + elevation_.size(), source, "elevation",
+      "heights must lie within " + toText(kMaxExtentM) + " m of zero (NaN marks unknown cells)",
+      bad == z + elevation_.size() ? "" : toText(*bad));
   variance_ = Eigen::MatrixXf::Zero(geometry.size_x, geometry.size_y);
 }
 

@@ -40,9 +40,9 @@ std::vector<Line> splitLines(const std::string& text) {
 
 std::string lineKey(int number) { return "line " + std::to_string(number); }
 
-void writeGrid(const Eigen::MatrixXf& layer, const GridGeometry& geometry,
-               const std::string& path) {
-  geometry.validate(path.c_str());
+std::string gridText(const Eigen::MatrixXf& layer, const GridGeometry& geometry,
+                     const std::string& path) {
+  geometry.validate(path);
   TERRANAV_REQUIRE(layer.rows() == geometry.size_x && layer.cols() == geometry.size_y, path,
                    "layer", "layer size differs from the geometry",
                    toText(layer.rows()) + "x" + toText(layer.cols()));
@@ -67,7 +67,7 @@ void writeGrid(const Eigen::MatrixXf& layer, const GridGeometry& geometry,
     }
     out += '\n';
   }
-  writeFileAtomically(path, out);
+  return out;
 }
 
 using Header = std::map<std::string, double>;
@@ -114,10 +114,7 @@ GridGeometry headerGeometry(const std::string& path, Header& header) {
   exactlyOne("yllcorner", "yllcenter");
   const double ncols = header["ncols"];
   const double nrows = header["nrows"];
-  TERRANAV_REQUIRE(ncols >= 1 && ncols == std::floor(ncols) && ncols < 1e8, path, "ncols",
-                   "expected a positive whole number", toText(ncols));
-  TERRANAV_REQUIRE(nrows >= 1 && nrows == std::floor(nrows) && nrows < 1e8, path, "nrows",
-                   "expected a positive whole number", toText(nrows));
+  GridGeometry::checkSize(ncols, nrows, path, "ncols x nrows");
   const double cellsize = header["cellsize"];
   TERRANAV_REQUIRE(cellsize > 0.0, path, "cellsize", "must be positive", toText(cellsize));
 
@@ -129,6 +126,7 @@ GridGeometry headerGeometry(const std::string& path, Header& header) {
       header.count("xllcorner") ? header["xllcorner"] : header["xllcenter"] - 0.5 * cellsize;
   geometry.origin.y() =
       header.count("yllcorner") ? header["yllcorner"] : header["yllcenter"] - 0.5 * cellsize;
+  geometry.validate(path);
   return geometry;
 }
 
@@ -178,16 +176,21 @@ ElevationMap loadAsciiGrid(const std::string& path) {
   std::size_t next = 0;
   Header header = readHeader(path, lines, next);
   const GridGeometry geometry = headerGeometry(path, header);
-  return ElevationMap(geometry, readRows(path, lines, next, geometry, header));
+  return ElevationMap(geometry, readRows(path, lines, next, geometry, header), path);
 }
 
 void saveAsciiGrid(const ElevationMap& map, const std::string& path) {
-  writeGrid(map.elevation(), map.geometry(), path);
+  writeFileAtomically(path, gridText(map.elevation(), map.geometry(), path));
 }
 
 void saveAsciiGridLayer(const Eigen::MatrixXf& layer, const GridGeometry& geometry,
                         const std::string& path) {
-  writeGrid(layer, geometry, path);
+  writeFileAtomically(path, gridText(layer, geometry, path));
+}
+
+std::string encodeAsciiGridLayer(const Eigen::MatrixXf& layer, const GridGeometry& geometry,
+                                 const std::string& path) {
+  return gridText(layer, geometry, path);
 }
 
 }  // namespace terranav

@@ -14,6 +14,7 @@
 #include <tinyxml2.h>
 
 #include "terranav/core/atomic_file.hpp"
+#include "terranav/core/checked.hpp"
 #include "terranav/core/error.hpp"
 #include "terranav/core/text_io.hpp"
 #include "terranav/terrain/map_io.hpp"
@@ -116,12 +117,15 @@ ElevationMap loadAuthorsXmlMap(const std::string& path) {
   const long cols = readPositiveInt(root, "width", path);
   const long rows = readPositiveInt(root, "height", path);
   const XMLElement* grid = requireChild(root, "grid", path);
+  GridGeometry::checkSize(static_cast<double>(rows), static_cast<double>(cols), path,
+                          "<height> x <width>");
 
   GridGeometry geometry;
   geometry.resolution = resolution;
   geometry.size_x = static_cast<int>(rows);
   geometry.size_y = static_cast<int>(cols);
   geometry.origin = Eigen::Vector2d(-0.5 * rows * resolution, -0.5 * cols * resolution);
+  geometry.validate(path);
   Eigen::MatrixXf elevation(rows, cols);
 
   long r = 0;
@@ -148,7 +152,7 @@ ElevationMap loadAuthorsXmlMap(const std::string& path) {
   TERRANAV_REQUIRE(r == rows, path, lineKey(grid, "<grid>"),
                    "has " + std::to_string(r) + " rows but <height> is " + std::to_string(rows),
                    std::to_string(r));
-  return ElevationMap(geometry, std::move(elevation));
+  return ElevationMap(geometry, std::move(elevation), path);
 }
 
 void saveAuthorsXmlMap(const ElevationMap& map, const std::string& path) {
@@ -190,7 +194,7 @@ std::vector<NavTask> loadAuthorsTasks(const std::string& path) {
         throwInputError(path, where, "task id must be a whole number", id_text);
     }
     NavTask t;
-    t.id = static_cast<int>(id);
+    t.id = checkedIntFrom(id, path, where + " id");
     t.start = readTaskPose(task, "start", path, where);
     t.goal = readTaskPose(task, "goal", path, where);
     tasks.push_back(t);

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "terranav/core/atomic_file.hpp"
+#include "terranav/core/checked.hpp"
 #include "terranav/core/error.hpp"
 #include "terranav/core/text_io.hpp"
 #include "terranav/core/yaml_config.hpp"
@@ -99,6 +100,16 @@ bool decodeGreyPng(const std::string& data, GreyImage& image, std::vector<png_by
     png_destroy_read_struct(&png, &info, nullptr);
     return false;
   }
+  // The header alone decides the allocation: check it against the budget before decoding.
+  const long long budget = sizeBudget().cells;
+  if (static_cast<double>(width) * height > static_cast<double>(budget)) {
+    std::snprintf(error.message, sizeof error.message,
+                  "the header declares %u x %u pixels, above the size budget of %lld cells "
+                  "(raise it with terranav --budget cells=N)",
+                  static_cast<unsigned>(width), static_cast<unsigned>(height), budget);
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
   if (bit_depth == 16) png_set_swap(png);  // PNG stores big-endian; read host order
   png_read_update_info(png, info);
   const std::size_t row_bytes = png_get_rowbytes(png, info);
@@ -173,12 +184,19 @@ ElevationMap loadPngHeightmap(const std::string& path) {
   sidecar.allowOnly({"resolution", "origin", "min_height", "max_height", "unknown_value"});
   GridGeometry geometry;
   geometry.resolution = sidecar.require<double>("resolution");
-  sidecar.check(geometry.resolution > 0.0, "resolution", "must be positive");
+  sidecar.check(geometry.resolution >= kMinResolutionM && geometry.resolution <= kMaxResolutionM,
+                "resolution",
+                "must be positive, from " + toText(kMinResolutionM) + " to " +
+                    toText(kMaxResolutionM) + " m");
   const auto origin = sidecar.sequence("origin");
   sidecar.check(origin.size() == 2, "origin", "expected [x, y]");
   geometry.origin = Eigen::Vector2d(origin[0].as<double>(), origin[1].as<double>());
   const double min_height = sidecar.require<double>("min_height");
   const double max_height = sidecar.require<double>("max_height");
+  sidecar.check(std::abs(min_height) <= kMaxExtentM, "min_height",
+                "must be within " + toText(kMaxExtentM) + " m of zero");
+  sidecar.check(std::abs(max_height) <= kMaxExtentM, "max_height",
+                "must be within " + toText(kMaxExtentM) + " m of zero");
   sidecar.check(max_height >= min_height, "max_height", "must not be below min_height");
   long unknown_value = -1;
   if (sidecar.has("unknown_value")) {
@@ -201,6 +219,7 @@ ElevationMap loadPngHeightmap(const std::string& path) {
 
   geometry.size_x = image.width;
   geometry.size_y = image.height;
+  geometry.validate(sidecar_path);
   Eigen::MatrixXf elevation(geometry.size_x, geometry.size_y);
   const double scale = (max_height - min_height) / grey_max;
   for (int k = 0; k < image.height; ++k)
@@ -210,7 +229,7 @@ ElevationMap loadPngHeightmap(const std::string& path) {
                                                ? std::numeric_limits<float>::quiet_NaN()
                                                : static_cast<float>(min_height + scale * g);
     }
-  return ElevationMap(geometry, std::move(elevation));
+  return ElevationMap(geometry, std::move(elevation), path);
 }
 
 void savePngHeightmap(const ElevationMap& map, const std::string& path) {
@@ -258,8 +277,11 @@ void savePngHeightmap(const ElevationMap& map, const std::string& path) {
   sidecar += "min_height: " + io::doubleText(lo) + "\n";
   sidecar += "max_height: " + io::doubleText(top) + "\n";
   if (has_unknown) sidecar += "unknown_value: 0\n";
-  writeFileAtomically(path, encoded);
-  writeFileAtomically(pngSidecarPath(path), sidecar);
+  // Both or neither: a PNG beside a stale sidecar would read as wrong heights.
+  AtomicFileSet files;
+  files.add(path, std::move(encoded));
+  files.add(pngSidecarPath(path), std::move(sidecar));
+  files.commit();
 }
 
 }  // namespace terranav

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "terrain_analysis_internal.hpp"
+#include "terranav/core/checked.hpp"
 #include "terranav/core/error.hpp"
 
 // The analysis' parameters and the orchestration of its layers; each algorithm has its file:
@@ -31,8 +32,10 @@ void TerrainAnalysisParams::validate(const char* source) const {
   TERRANAV_REQUIRE(std::isfinite(footprint_radius_m) && footprint_radius_m > 0.0, source,
                    "footprint_radius_m", "must be a positive number of metres",
                    toText(footprint_radius_m));
-  TERRANAV_REQUIRE(std::isfinite(sock_delta_m) && sock_delta_m > 0.0, source, "sock_delta_m",
-                   "must be a positive number of metres", toText(sock_delta_m));
+  TERRANAV_REQUIRE(std::isfinite(sock_delta_m) && sock_delta_m > 0.0 && sock_delta_m <= kMaxExtentM,
+                   source, "sock_delta_m",
+                   "must be a positive number of metres up to " + toText(kMaxExtentM),
+                   toText(sock_delta_m));
   TERRANAV_REQUIRE(std::isfinite(sock_lambda) && sock_lambda > 0.0, source, "sock_lambda",
                    "must be a positive finite number", toText(sock_lambda));
   TERRANAV_REQUIRE(std::isfinite(sock_alpha) && sock_alpha >= 0.0 && sock_alpha <= 1.0, source,
@@ -40,7 +43,8 @@ void TerrainAnalysisParams::validate(const char* source) const {
 }
 
 int TerrainAnalysisParams::sockDeltaCells(double resolution) const {
-  return std::max(1, static_cast<int>(std::lround(sock_delta_m / resolution)));
+  // Rounded and clamped in double: no map is 2^28 cells wide, and the cast cannot overflow.
+  return clampedIndex(std::round(sock_delta_m / resolution), 1, 1 << 28);
 }
 
 void analyzeTerrain(const ElevationMap& map, const TerrainAnalysisParams& params,

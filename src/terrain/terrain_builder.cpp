@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "terranav/core/checked.hpp"
 #include "terranav/core/error.hpp"
 
 namespace terranav {
@@ -27,16 +28,17 @@ float combined(float z, double f, HeightCombine combine) {
 template <typename Visit>
 void forCellsIn(const ElevationMap& map, const Box2& box, Visit&& visit) {
   const GridGeometry& g = map.geometry();
-  const auto first = [&](double lo, double origin) {
-    return static_cast<int>(std::ceil((lo - origin) / g.resolution - 0.5 - 1e-9));
+  // Clamped in double before the cast: a box reaching 1e9 m must not overflow int.
+  const auto first = [&](double lo, double origin, int size) {
+    return clampedIndex(std::ceil((lo - origin) / g.resolution - 0.5 - 1e-9), 0, size);
   };
-  const auto last = [&](double hi, double origin) {
-    return static_cast<int>(std::floor((hi - origin) / g.resolution - 0.5 + 1e-9));
+  const auto last = [&](double hi, double origin, int size) {
+    return clampedIndex(std::floor((hi - origin) / g.resolution - 0.5 + 1e-9), -1, size - 1);
   };
-  const int x0 = std::max(0, first(box.min.x(), g.origin.x()));
-  const int x1 = std::min(g.size_x - 1, last(box.max.x(), g.origin.x()));
-  const int y0 = std::max(0, first(box.min.y(), g.origin.y()));
-  const int y1 = std::min(g.size_y - 1, last(box.max.y(), g.origin.y()));
+  const int x0 = first(box.min.x(), g.origin.x(), g.size_x);
+  const int x1 = last(box.max.x(), g.origin.x(), g.size_x);
+  const int y0 = first(box.min.y(), g.origin.y(), g.size_y);
+  const int y1 = last(box.max.y(), g.origin.y(), g.size_y);
   for (int iy = y0; iy <= y1; ++iy)
     for (int ix = x0; ix <= x1; ++ix) visit(ix, iy, g.cellCenter({ix, iy}));
 }

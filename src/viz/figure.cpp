@@ -369,12 +369,28 @@ std::string Figure::encodeVector(const std::string& format) {
   return bytes;
 }
 
-void Figure::writePng(const std::string& path) { writeFileAtomically(path, encodePng()); }
-
-void Figure::write(const std::string& path) {
+namespace {
+std::string lowerExtension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+}  // namespace
+
+void requirePngPath(const std::string& path, const std::string& source, const std::string& key) {
+  // PNG bytes under another name (figure.jpg) would mislead every viewer.
+  const std::string ext = lowerExtension(path);
+  TERRANAV_REQUIRE(ext == ".png", source, key, "a PNG figure needs a .png file name", path);
+}
+
+void Figure::writePng(const std::string& path) {
+  requirePngPath(path, path, "output");
+  writeFileAtomically(path, encodePng());
+}
+
+void Figure::write(const std::string& path) {
+  const std::string ext = lowerExtension(path);
   if (ext == ".png") {
     writePng(path);
   } else if (ext == ".svg" || ext == ".pdf") {

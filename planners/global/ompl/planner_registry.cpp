@@ -1,6 +1,7 @@
 #include "terranav/planners/global/ompl/planner_registry.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 
 #include <ompl/geometric/planners/fmt/BFMT.h>
@@ -18,6 +19,7 @@
 #include <ompl/geometric/planners/sst/SST.h>
 #include <ompl/util/Console.h>
 
+#include "terranav/core/checked.hpp"
 #include "terranav/core/error.hpp"
 #include "terranav/core/text_io.hpp"
 #include "terranav/core/yaml_config.hpp"
@@ -151,6 +153,31 @@ ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPt
   return planner;
 }
 
+namespace {
+
+// OMPL parses integer parameters into unsigned types, so "-1" wraps to 4e9 and a batch that size
+// is allocated. A parameter whose current value and range are whole numbers is an integer one:
+// its value must be a whole number within the samples budget; a real one must be finite.
+void checkPlannerValue(ob::Planner& planner, const std::string& key, const std::string& value,
+                       const ConfigNode& params) {
+  const ompl::base::GenericParamPtr& param = planner.params().getParams().at(key);
+  const std::string current = param->getValue();
+  const std::string range = param->getRangeSuggestion();
+  const auto whole = [](const std::string& t) {
+    return !t.empty() && t.find_first_of(".eE") == std::string::npos;
+  };
+  double number = 0.0;
+  const bool numeric = io::parseNumber(value, number, true);
+  const std::string where = params.keyPath(key);
+  if (whole(current) && (range.empty() || whole(range)) && numeric)
+    checkedInteger(number, 0, sizeBudget().samples, params.source(), where);
+  else if (numeric)
+    TERRANAV_REQUIRE(std::isfinite(number), params.source(), where, "expected a finite number",
+                     value);
+}
+
+}  // namespace
+
 void applyPlannerParams(ob::Planner& planner, const ConfigNode& params) {
   if (!params.isMap()) params.fail("expected a mapping of planner parameters");
   std::vector<std::string> valid;
@@ -167,6 +194,7 @@ void applyPlannerParams(ob::Planner& planner, const ConfigNode& params) {
     TERRANAV_REQUIRE(planner.params().hasParam(key), params.source(), params.keyPath(key),
                      "unknown parameter of " + planner.getName() + "; valid: " + valid_text, key);
     const std::string value = params.child(key).as<std::string>();
+    checkPlannerValue(planner, key, value, params);
     bool accepted = false;
     try {
       accepted = planner.params().setParam(key, value);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <optional>
+#include <string>
 
 #include <Eigen/Core>
 
@@ -16,6 +17,15 @@ struct CellIndex {
   bool operator==(const CellIndex& other) const { return ix == other.ix && iy == other.iy; }
 };
 
+/// Finest and coarsest resolution accepted, m (below 1e-4 m the cell count explodes; above
+/// 1e4 m a cell is larger than any terrain this models).
+constexpr double kMinResolutionM = 1e-4;
+/// Coarsest resolution accepted, m.
+constexpr double kMaxResolutionM = 1e4;
+/// Largest coordinate of a map corner and largest height, m: keeps squares of distances and
+/// height differences finite in float.
+constexpr double kMaxExtentM = 1e7;
+
 /// Origin (minimum corner), resolution and size of a grid; validate() rejects impossible values.
 struct GridGeometry {
   Eigen::Vector2d origin = Eigen::Vector2d::Zero();
@@ -23,8 +33,13 @@ struct GridGeometry {
   int size_x = 0;            ///< number of cells along x
   int size_y = 0;            ///< number of cells along y
 
-  /// Throws InputError (naming source) if resolution or size is not positive and finite.
-  void validate(const char* source = "grid") const;
+  /// Throws InputError (naming source) unless resolution is in [kMinResolutionM,
+  /// kMaxResolutionM], the sizes are positive and within the cell budget, and the grid lies
+  /// within kMaxExtentM of the frame's origin.
+  void validate(const std::string& source = "grid") const;
+  /// Throws InputError naming source and key unless nx and ny are whole numbers >= 1 whose
+  /// product fits the size budget's cells; call it before allocating a grid.
+  static void checkSize(double nx, double ny, const std::string& source, const std::string& key);
 
   double lengthX() const { return size_x * resolution; }
   double lengthY() const { return size_y * resolution; }

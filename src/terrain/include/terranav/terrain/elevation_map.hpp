@@ -4,6 +4,7 @@
 // NaN elevation means unknown.
 
 #include <optional>
+#include <string>
 
 #include <Eigen/Core>
 
@@ -17,8 +18,10 @@ class ElevationMap {
   ElevationMap() = default;
   /// All cells unknown (NaN), variance 0. Throws InputError for an invalid geometry.
   explicit ElevationMap(const GridGeometry& geometry);
-  /// Takes an elevation layer of size (size_x, size_y); variance set to 0.
-  ElevationMap(const GridGeometry& geometry, Eigen::MatrixXf elevation);
+  /// Takes an elevation layer of size (size_x, size_y); variance set to 0. Heights must be NaN
+  /// (unknown) or within kMaxExtentM of zero; errors name `source` (the file read).
+  ElevationMap(const GridGeometry& geometry, Eigen::MatrixXf elevation,
+               const std::string& source = "elevation map");
 
   const GridGeometry& geometry() const { return geometry_; }
   int sizeX() const { return geometry_.size_x; }

@@ -38,6 +38,10 @@ void saveAsciiGrid(const ElevationMap& map, const std::string& path);
 /// Writes any float layer with the map's geometry as .asc (NaN and +/-inf -> NODATA_value).
 void saveAsciiGridLayer(const Eigen::MatrixXf& layer, const GridGeometry& geometry,
                         const std::string& path);
+/// The text saveAsciiGridLayer writes (for writing several files as one AtomicFileSet); `path`
+/// names the file in errors.
+std::string encodeAsciiGridLayer(const Eigen::MatrixXf& layer, const GridGeometry& geometry,
+                                 const std::string& path);
 /// Reads a 16-bit (or 8-bit) greyscale PNG and its YAML sidecar (same stem, .yaml).
 ElevationMap loadPngHeightmap(const std::string& path);
 /// Writes a 16-bit greyscale PNG and its sidecar; heights round to (max - min) / 65535.

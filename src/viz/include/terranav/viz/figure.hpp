@@ -83,6 +83,10 @@ struct PixelRect {
 };
 
 /// A map figure for one grid geometry; draw calls paint in call order, the legend last.
+/// Throws InputError naming source and key unless `path` ends in .png (any case); commands call
+/// it before their work so a wrong name fails at once.
+void requirePngPath(const std::string& path, const std::string& source, const std::string& key);
+
 class Figure {
  public:
   /// Throws InputError for an invalid geometry or a width below 200 px or above 8000 px.
