@@ -43,3 +43,14 @@ endforeach()
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/install/CMakeLists.txt")
   add_subdirectory(install)
 endif()
+
+# Bad inputs: every case of tests/bad_inputs/cases.txt runs the terranav binary under a memory cap
+# and a time limit (tests/bad_inputs/run_cases.sh).
+if(TARGET terranav)
+  add_test(NAME bad_inputs
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/run_cases.sh $<TARGET_FILE:terranav>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/cases.txt
+                   ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/cases 2)
+  set_tests_properties(bad_inputs PROPERTIES LABELS unit PROCESSORS 2 TIMEOUT 600
+                       ENVIRONMENT "${TERRANAV_TEST_ENV}")
+endif()

@@ -1,0 +1,1 @@
+max_range_m: .nan

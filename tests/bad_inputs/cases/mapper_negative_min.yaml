@@ -1,0 +1,1 @@
+min_range_m: -1

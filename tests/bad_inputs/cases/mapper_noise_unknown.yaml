@@ -1,0 +1,1 @@
+noise: {sigma: 1}

@@ -1,0 +1,2 @@
+min_range_m: 3
+max_range_m: 2

@@ -1,0 +1,1 @@
+mahalanobis_threshold: 0

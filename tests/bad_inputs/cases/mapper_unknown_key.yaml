@@ -1,0 +1,1 @@
+max_range: 3

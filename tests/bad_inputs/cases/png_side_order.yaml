@@ -1,0 +1,4 @@
+resolution: 0.1
+origin: [0, 0]
+min_height: 2
+max_height: 1

@@ -1,0 +1,4 @@
+resolution: 0.1
+origin: [1e300, 0]
+min_height: 0
+max_height: 1

@@ -1,0 +1,2 @@
+bitstar:
+  samples_per_batch: 2.5

@@ -1,0 +1,3 @@
+rrtstar:
+  range: 1
+  range: 2

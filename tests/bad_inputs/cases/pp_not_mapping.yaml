@@ -1,0 +1,1 @@
+rrtstar: 3

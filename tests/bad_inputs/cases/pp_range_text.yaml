@@ -1,0 +1,2 @@
+rrtstar:
+  range: far

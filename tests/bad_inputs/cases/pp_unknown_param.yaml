@@ -1,0 +1,2 @@
+rrtstar:
+  colour: 1

@@ -1,0 +1,2 @@
+magic:
+  range: 1

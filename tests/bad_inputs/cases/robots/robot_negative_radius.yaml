@@ -1,0 +1,2 @@
+name: r
+footprint_radius_m: -1

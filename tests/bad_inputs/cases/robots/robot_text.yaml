@@ -1,0 +1,2 @@
+name: r
+max_v_mps: fast

@@ -1,0 +1,2 @@
+name: r
+wheels: 4

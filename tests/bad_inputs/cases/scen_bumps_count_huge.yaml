@@ -1,0 +1,6 @@
+name: t
+terrain:
+  size: [4, 4]
+  resolution: 0.1
+  primitives:
+    - {type: bumps, count: 2000000000, amplitude: [0, 1], radius: [0.1, 0.2]}

@@ -1,0 +1,3 @@
+name: t
+terrain:
+  map: no_such.asc

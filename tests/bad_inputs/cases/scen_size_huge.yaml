@@ -1,0 +1,4 @@
+name: t
+terrain:
+  size: [30000, 30000]
+  resolution: 1

@@ -1,0 +1,4 @@
+name: t
+terrain:
+  size: [1e12, 1]
+  resolution: 0.1

@@ -1,0 +1,7 @@
+name: t
+terrain:
+  size: [4, 4]
+  resolution: 0.1
+tasks:
+  list:
+    - {start: [1], goal: [0, 0]}

@@ -1,0 +1,5 @@
+name: t
+terrain:
+  size: [4, 4]
+  resolution: 0.1
+colour: red

@@ -1,0 +1,1 @@
+<map><width>3</map>
