@@ -20,6 +20,12 @@ std::string numberText(double value) {
   return out.str();
 }
 
+// The --budget key of a description such as "samples (batch_size x time_steps)".
+std::string budgetKey(const char* what) {
+  const std::string text(what);
+  return text.substr(0, text.find(' '));
+}
+
 }  // namespace
 
 long long checkedInteger(double value, long long lo, long long hi, const std::string& source,
@@ -77,7 +83,7 @@ void SizeBudget::require(double count, long long limit, const char* what, const 
   const bool ok = std::isfinite(count) && count >= 0.0 && count <= static_cast<double>(limit);
   TERRANAV_REQUIRE(ok, source, key,
                    "exceeds the size budget of " + std::to_string(limit) + " " + what +
-                       " (raise it with terranav --budget " + what + "=N)",
+                       " (raise it with terranav --budget " + budgetKey(what) + "=N)",
                    numberText(count));
 }
 
