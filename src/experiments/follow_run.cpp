@@ -27,6 +27,7 @@ namespace fs = std::filesystem;
 }  // namespace
 
 void runFollow(const FollowRunOptions& o, std::ostream& out) {
+  if (!o.output.empty()) viz::requirePngPath(o.output, "follow", "--output");
   const Scenario scenario = loadInput(o.input, o.authors_data);
   const NavTask* task = &findTask(scenario, o.input, o.task_id);
   const PlantKind kind = parsePlantKind(o.plant, "follow", "--plant");

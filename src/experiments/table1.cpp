@@ -130,8 +130,13 @@ TaskRecord runJob(const Job& job, const Table1Options& options, const ResultStor
   const MapContext& mc = *job.pair->map;
   const auto plant = makePlant(options.plant, {&mc.map, &mc.solids, &mc.robot}, params.limits,
                                job.task->start, options.follow.dt);
-  const FollowResult f =
-      followTask(controller, mc.safety->validity(), *job.task, *plant, options.follow);
+  FollowResult f;
+  try {
+    f = followTask(controller, mc.safety->validity(), *job.task, *plant, options.follow);
+  } catch (const InputError& e) {
+    // followTask knows the task, not the file it came from: name the scenario here.
+    throw InputError(mc.input_files.front() + ": " + e.what());
+  }
   TaskRecord r = makeRecord(job.pair->map->spec->id, job.pair->method->id, job.task->id, f);
   store.save(job.key, job.fingerprint, serialize(r));
   return r;
