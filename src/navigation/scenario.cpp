@@ -86,6 +86,29 @@ struct PendingSolid {
   std::pair<double, double> ground;  // heights under it before it was drawn
 };
 
+// Seeded Gaussian bumps; their count and total work are bounded by the size budget.
+void applyBumps(ElevationMap& map, const ConfigNode& node, std::uint64_t seed, std::size_t i,
+                const Box2& whole) {
+  node.allowOnly({"type", "combine", "count", "amplitude", "radius", "region", "seed"});
+  const int count = budgetedCount(node, "count", 0, sizeBudget().bumps, "bumps");
+  const auto amplitude = node.sequence("amplitude");
+  node.check(amplitude.size() == 2, "amplitude", "expected [min, max]");
+  const auto radius = node.sequence("radius");
+  node.check(radius.size() == 2, "radius", "expected [min, max] (Gaussian sigma, m)");
+  const double r0 = radius[0].as<double>(), r1 = radius[1].as<double>();
+  node.check(r0 > 0.0 && r1 >= r0, "radius", "expected 0 < min <= max");
+  // Each bump visits the cells of its 8-sigma square (at most the map): bound the total work.
+  const double side = std::min(8.0 * r1 / map.resolution() + 1.0,
+                               static_cast<double>(std::max(map.sizeX(), map.sizeY())));
+  SizeBudget::require(count * side * side, 20 * sizeBudget().cells,
+                      "cells (count x cells per bump)", node.source(), node.keyPath("count"));
+  const double a0 = amplitude[0].as<double>(), a1 = amplitude[1].as<double>();
+  node.check(a1 >= a0, "amplitude", "expected min <= max");
+  const Box2 region = node.has("region") ? readRegion(node, "region") : whole;
+  RandomEngine rng = primitiveEngine(node, seed, i);
+  drawBumps(map, count, a0, a1, r0, r1, region, rng, readCombine(node, HeightCombine::kAdd));
+}
+
 // One primitive. Default combine per type: plane, cone, pit, plateau, bumps, noise add; ramp and
 // box take the maximum (a ramp or block rises out of the ground and never digs into a higher one).
 void applyPrimitive(ElevationMap& map, const ConfigNode& node, std::uint64_t seed, std::size_t i,
@@ -136,24 +159,7 @@ void applyPrimitive(ElevationMap& map, const ConfigNode& node, std::uint64_t see
     const bool raises = type == "box" ? combine != HeightCombine::kMin : type == "plateau";
     if (raises && ground) solids.push_back({box, *ground});
   } else if (type == "bumps") {
-    node.allowOnly({"type", "combine", "count", "amplitude", "radius", "region", "seed"});
-    const int count = budgetedCount(node, "count", 0, sizeBudget().bumps, "bumps");
-    const auto amplitude = node.sequence("amplitude");
-    node.check(amplitude.size() == 2, "amplitude", "expected [min, max]");
-    const auto radius = node.sequence("radius");
-    node.check(radius.size() == 2, "radius", "expected [min, max] (Gaussian sigma, m)");
-    const double r0 = radius[0].as<double>(), r1 = radius[1].as<double>();
-    node.check(r0 > 0.0 && r1 >= r0, "radius", "expected 0 < min <= max");
-    // Each bump visits the cells of its 8-sigma square (at most the map): bound the total work.
-    const double side = std::min(8.0 * r1 / map.resolution() + 1.0,
-                                 static_cast<double>(std::max(map.sizeX(), map.sizeY())));
-    SizeBudget::require(count * side * side, 20 * sizeBudget().cells,
-                        "cells (count x cells per bump)", node.source(), node.keyPath("count"));
-    const double a0 = amplitude[0].as<double>(), a1 = amplitude[1].as<double>();
-    node.check(a1 >= a0, "amplitude", "expected min <= max");
-    const Box2 region = node.has("region") ? readRegion(node, "region") : whole;
-    RandomEngine rng = primitiveEngine(node, seed, i);
-    drawBumps(map, count, a0, a1, r0, r1, region, rng, readCombine(node, HeightCombine::kAdd));
+    applyBumps(map, node, seed, i, whole);
   } else if (type == "noise") {
     node.allowOnly({"type", "combine", "amplitude", "cell", "region", "seed"});
     const double amplitude = node.require<double>("amplitude");
