@@ -1,9 +1,4 @@
 terranav_add_layer(NAME core DIR ${CMAKE_CURRENT_SOURCE_DIR} DEPS Eigen3::Eigen yaml-cpp)
-# Exact float sqrt in Eigen's packets: its fast path (_mm_rsqrt_ps plus a Newton step) gives
-# different bits on different CPU vendors, so seeded runs would not repeat across machines. PUBLIC,
-# because Eigen's packet functions are inline and a consumer built with the fast path could have
-# its copy linked into ours.
-target_compile_definitions(terranav_core PUBLIC EIGEN_FAST_MATH=0)
 
 # The revision the binary is built from (run_info.hpp: buildRevision, buildId), refreshed on
 # every build; the generated file changes only when the revision or the diff does.

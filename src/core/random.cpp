@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "terranav/core/exact_math.hpp"
+
 namespace terranav {
 namespace {
 
@@ -47,7 +49,8 @@ void RandomEngine::fillNormal(Eigen::Ref<Eigen::ArrayXf> out) {
   }
   auto u1 = scratch_u1_.head(pairs);
   auto u2 = scratch_u2_.head(pairs);
-  u1 = (-2.0f * u1.log()).sqrt();        // radius
+  u1 = -2.0f * u1.log();
+  sqrtInPlace(u1.data(), pairs);         // radius, exact on every CPU (exact_math.hpp)
   u2 *= static_cast<float>(2.0 * M_PI);  // angle
   const Eigen::Index half = n / 2;
   out.head(half) = u1.head(half) * u2.head(half).cos();

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "terranav/core/error.hpp"
+#include "terranav/core/exact_math.hpp"
 
 namespace terranav {
 
@@ -77,8 +78,8 @@ void distanceToBlocked(const MaskLayer& free_mask, double resolution, Eigen::Mat
       const double v = vertex[j];
       row[q] = static_cast<float>(h[j] + qd * (qd - 2.0 * v));  // (q - v)^2 + g(v)^2
     }
-    Eigen::Map<Eigen::ArrayXf> squared(row, nx);
-    squared = squared.sqrt() * static_cast<float>(resolution);
+    sqrtInPlace(row, nx);  // exact on every CPU (exact_math.hpp)
+    Eigen::Map<Eigen::ArrayXf>(row, nx) *= static_cast<float>(resolution);
   }
 }
 

@@ -1,7 +1,8 @@
 // Seeded runs give the same bits on any x86-64 machine: the normal draws and a short MPPI run
-// on an analytic map are compared with rows checked in here. Eigen's fast float sqrt
-// (rsqrtps, whose bits differ between CPU vendors) is off (EIGEN_FAST_MATH=0); a change of
-// these numbers means a result-deciding computation changed, on purpose or not.
+// on an analytic map are compared with rows checked in here. The sqrts that decide results are
+// exact (core/exact_math.hpp) rather than Eigen's fast rsqrtps path, whose bits differ between
+// CPU vendors; a change of these numbers means a result-deciding computation changed, on
+// purpose or not.
 
 #include <cmath>
 #include <cstdio>
@@ -58,8 +59,8 @@ TEST(GoldenRun, ShortMppiRunOnAConeIsBitExact) {
       pose = DiffDriveModel::step(pose, velocity, 0.1);
     }
     const double expected[2][3] = {
-        {-0x1.2c06b88c4f91p+1, -0x1.897bb0d525728p-2, 0x1.b1f124999999ap-3},
-        {-0x1.31fedefcfcc9cp+1, -0x1.96b56ca36380ap-2, 0x1.f687c66666667p-5}};
+        {-0x1.2014ed4a23a8dp+1, -0x1.517f9cdb06057p-2, 0x1.150d034p-1},
+        {-0x1.33da65b632675p+1, -0x1.98594eada88e3p-2, 0x1.404f077333333p-5}};
     const double* e = expected[method == TerrainMethod::kSlopeRoughness ? 0 : 1];
     EXPECT_EQ(pose.x, e[0]) << toString(method) << " x " << hex(pose.x);
     EXPECT_EQ(pose.y, e[1]) << toString(method) << " y " << hex(pose.y);
