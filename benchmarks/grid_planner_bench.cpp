@@ -20,10 +20,10 @@
 #include "benchmark_maps.hpp"
 
 #include "terranav/core/random.hpp"
+#include "terranav/navigation/scenario.hpp"
 #include "terranav/planners/global/grid/grid_planner.hpp"
 #include "terranav/planners/global/terrain_planning.hpp"
 #include "terranav/terrain/map_io.hpp"
-#include "terranav/navigation/scenario.hpp"
 
 namespace terranav {
 namespace {

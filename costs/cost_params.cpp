@@ -84,7 +84,8 @@ const TermSettings& CostParams::term(const std::string& name) const {
 }
 
 bool CostParams::isActive(const TermSettings& t) const {
-  return t.enabled && (t.spec->method == nullptr || std::string(t.spec->method) == toString(method));
+  return t.enabled &&
+         (t.spec->method == nullptr || std::string(t.spec->method) == toString(method));
 }
 
 void CostParams::validate(const std::string& source) const {

@@ -26,8 +26,7 @@ std::string TerrainSetup::describeRobot() const {
   return o.str();
 }
 
-TerrainModel::TerrainModel(ElevationMap map, const TerrainSetup& setup)
-    : setup_(setup.resolved()) {
+TerrainModel::TerrainModel(ElevationMap map, const TerrainSetup& setup) : setup_(setup.resolved()) {
   map_ = std::make_unique<ElevationMap>(std::move(map));
   layers_ = std::make_unique<TerrainLayers>(analyzeTerrain(*map_, setup_.analysis));
   validity_ = std::make_unique<PoseValidity>(*map_, *layers_, setup_.robot, setup_.validity);

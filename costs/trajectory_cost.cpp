@@ -29,7 +29,7 @@ ReferenceSegments fillSegments(const Path& path, CostScratch& sc) {
     sc.segment_dy[s] = dy;
     sc.segment_inv_len2[s] = len2 > 0.0f ? 1.0f / len2 : 0.0f;
   }
-  return {sc.segment_ax.data(), sc.segment_ay.data(), sc.segment_dx.data(),
+  return {sc.segment_ax.data(), sc.segment_ay.data(),       sc.segment_dx.data(),
           sc.segment_dy.data(), sc.segment_inv_len2.data(), segments};
 }
 
@@ -91,15 +91,15 @@ void TrajectoryCost::accumulate(const RolloutBatch& batch, const CostContext& co
         terrain_.referenceRow(step.x[k], step.y[k], r);
         sc.rows[static_cast<std::size_t>(k)] = r;
       } else {
-        sc.rows[static_cast<std::size_t>(k)] = terrain_.row(terrain_.cellIndex(step.x[k], step.y[k]));
+        sc.rows[static_cast<std::size_t>(k)] =
+            terrain_.row(terrain_.cellIndex(step.x[k], step.y[k]));
       }
       const float hit = sc.rows[static_cast<std::size_t>(k)][flag];
       if (first_collision && hit > 0.0f && sc.collision[k] == 0.0f) (*first_collision)[k] = t;
       sc.collision[k] = std::max(sc.collision[k], hit);
     }
     for (int i = 0; i < terms; ++i)
-      terrain_.terms()[static_cast<std::size_t>(i)].model->accumulate(step,
-                                                                      &sc.accumulators(0, i));
+      terrain_.terms()[static_cast<std::size_t>(i)].model->accumulate(step, &sc.accumulators(0, i));
   }
 }
 
@@ -108,8 +108,8 @@ double TrajectoryCost::combine(const CostScratch& sc, int k, const TrajectoryEnd
   double total = 0.0;
   const auto& terms = terrain_.terms();
   for (std::size_t i = 0; i < terms.size(); ++i) {
-    const double v =
-        terms[i].settings->apply(terms[i].model->finish(sc.accumulators(k, static_cast<int>(i)), end));
+    const double v = terms[i].settings->apply(
+        terms[i].model->finish(sc.accumulators(k, static_cast<int>(i)), end));
     if (values) values[i] = v;
     total += v;
   }

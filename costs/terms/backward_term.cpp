@@ -18,7 +18,10 @@ class BackwardTerm final : public CostTermModel {
 }  // namespace
 
 TermRegistration backwardTerm() {
-  return {"backward", nullptr, {true, 50.0, 1.0}, {},
+  return {"backward",
+          nullptr,
+          {true, 50.0, 1.0},
+          {},
           [](const TermSettings&, const TermContext&) -> std::unique_ptr<CostTermModel> {
             return std::make_unique<BackwardTerm>();
           },

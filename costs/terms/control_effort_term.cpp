@@ -28,7 +28,9 @@ class ControlEffortTerm final : public CostTermModel {
 }  // namespace
 
 TermRegistration controlEffortTerm() {
-  return {"control_effort", nullptr, {false, 1.0, 1.0},
+  return {"control_effort",
+          nullptr,
+          {false, 1.0, 1.0},
           {{"v_scale_mps", 0.5, ParamRange::kPositive, "velocity that counts as 1"},
            {"w_scale_radps", 1.3, ParamRange::kPositive, "turn rate that counts as 1"}},
           [](const TermSettings& s, const TermContext&) -> std::unique_ptr<CostTermModel> {

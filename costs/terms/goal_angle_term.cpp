@@ -25,7 +25,9 @@ class GoalAngleTerm final : public CostTermModel {
 }  // namespace
 
 TermRegistration goalAngleTerm() {
-  return {"goal_angle", nullptr, {true, 1.0, 1.0},
+  return {"goal_angle",
+          nullptr,
+          {true, 1.0, 1.0},
           {{"threshold", 0.2, ParamRange::kNonNegative,
             "distance to the goal within which the angle counts (m)"}},
           [](const TermSettings& s, const TermContext&) -> std::unique_ptr<CostTermModel> {

@@ -19,7 +19,10 @@ class GoalTerm final : public CostTermModel {
 }  // namespace
 
 TermRegistration goalTerm() {
-  return {"goal", nullptr, {true, 30.0, 1.0}, {},
+  return {"goal",
+          nullptr,
+          {true, 30.0, 1.0},
+          {},
           [](const TermSettings&, const TermContext&) -> std::unique_ptr<CostTermModel> {
             return std::make_unique<GoalTerm>();
           },

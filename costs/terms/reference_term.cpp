@@ -31,7 +31,10 @@ class ReferenceTerm final : public CostTermModel {
 }  // namespace
 
 TermRegistration referenceTerm() {
-  return {"reference", nullptr, {true, 2.0, 1.0}, {},
+  return {"reference",
+          nullptr,
+          {true, 2.0, 1.0},
+          {},
           [](const TermSettings&, const TermContext&) -> std::unique_ptr<CostTermModel> {
             return std::make_unique<ReferenceTerm>();
           },

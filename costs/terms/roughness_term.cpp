@@ -11,9 +11,7 @@ class RoughnessTerm final : public TerrainTermModel {
  public:
   explicit RoughnessTerm(double crit) : crit_(crit) {}
   float cellValue(const TerrainInputs& in) const override { return in.roughness_m; }
-  bool cellCollision(const TerrainInputs& in) const override {
-    return !(in.roughness_m <= crit_);
-  }
+  bool cellCollision(const TerrainInputs& in) const override { return !(in.roughness_m <= crit_); }
   unsigned needs() const override { return kNeedsPlaneFit; }
 
  private:
@@ -23,7 +21,10 @@ class RoughnessTerm final : public TerrainTermModel {
 }  // namespace
 
 TermRegistration roughnessTerm() {
-  return {"roughness", "slope_roughness", {true, 1000.0, 1.0}, {},
+  return {"roughness",
+          "slope_roughness",
+          {true, 1000.0, 1.0},
+          {},
           [](const TermSettings&, const TermContext& c) -> std::unique_ptr<CostTermModel> {
             return std::make_unique<RoughnessTerm>(c.roughness_crit_m);
           },

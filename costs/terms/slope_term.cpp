@@ -22,7 +22,10 @@ class SlopeTerm final : public TerrainTermModel {
 }  // namespace
 
 TermRegistration slopeTerm() {
-  return {"slope", "slope_roughness", {true, 10.0, 1.0}, {},
+  return {"slope",
+          "slope_roughness",
+          {true, 10.0, 1.0},
+          {},
           [](const TermSettings&, const TermContext& c) -> std::unique_ptr<CostTermModel> {
             return std::make_unique<SlopeTerm>(c.slope_crit_rad);
           },

@@ -33,15 +33,17 @@ class SlopeTraversabilityTerm final : public TerrainTermModel {
 }  // namespace
 
 TermRegistration slopeTraversabilityTerm() {
-  return {"slope_traversability", "slope_traversability", {true, 20.0, 1.0},
+  return {"slope_traversability",
+          "slope_traversability",
+          {true, 20.0, 1.0},
           {{"inflation_radius", 0.75, ParamRange::kPositive,
             "clearance R beyond which the term is 0 (m)"}},
           [](const TermSettings& s, const TermContext& c) -> std::unique_ptr<CostTermModel> {
             const double big_r = s.param("inflation_radius");
-            TERRANAV_REQUIRE(big_r > c.footprint_radius_m, s.source, "inflation_radius",
-                             "must be larger than the robot's footprint radius " +
-                                 toText(c.footprint_radius_m),
-                             toText(big_r));
+            TERRANAV_REQUIRE(
+                big_r > c.footprint_radius_m, s.source, "inflation_radius",
+                "must be larger than the robot's footprint radius " + toText(c.footprint_radius_m),
+                toText(big_r));
             return std::make_unique<SlopeTraversabilityTerm>(c.footprint_radius_m, big_r);
           },
           "closeness to untraversable cells, 1 at the footprint radius"};

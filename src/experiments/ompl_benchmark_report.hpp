@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "terranav/experiments/ompl_benchmark.hpp"
-#include "terranav/planners/global/ompl/benchmark_runner.hpp"
 #include "terranav/navigation/scenario.hpp"
+#include "terranav/planners/global/ompl/benchmark_runner.hpp"
 
 namespace terranav::ompl_bench {
 

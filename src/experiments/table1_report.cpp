@@ -209,7 +209,8 @@ void writeTasksAndConfig(const ReportInput& in) {
     if (pc->map == in.maps->front().get())
       writeFileAtomically(o.output_dir + "/config/" + pc->method->id + ".yaml",
                           "# resolved from scenarios/controllers/" +
-                              std::string(pc->method->preset) + "\n" + toYaml(pc->preset, pc->setup));
+                              std::string(pc->method->preset) + "\n" +
+                              toYaml(pc->preset, pc->setup));
 }
 
 }  // namespace

@@ -10,8 +10,10 @@ const std::vector<MapSpec>& mapSpecs() {
   static const std::vector<MapSpec> maps = {
       {"authors_1", "authors' map 1 (cone)", 1, "authors_map_1.yaml"},
       {"authors_2", "authors' map 2 (ramp)", 2, "authors_map_2.yaml"},
-      {"authors_3", "authors' map 3 (pits)", 3, "authors_map_3.yaml"}, {"cone", "procedural cone", 0, "cone.yaml"},
-      {"ramp", "procedural ramp", 0, "ramp.yaml"},   {"pits", "procedural pits", 0, "pits.yaml"}};
+      {"authors_3", "authors' map 3 (pits)", 3, "authors_map_3.yaml"},
+      {"cone", "procedural cone", 0, "cone.yaml"},
+      {"ramp", "procedural ramp", 0, "ramp.yaml"},
+      {"pits", "procedural pits", 0, "pits.yaml"}};
   return maps;
 }
 

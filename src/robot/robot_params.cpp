@@ -56,7 +56,9 @@ std::string validKeys() {
 
 }  // namespace
 
-void RobotParams::validate(const std::string& source) const { robotTable().validate(*this, source); }
+void RobotParams::validate(const std::string& source) const {
+  robotTable().validate(*this, source);
+}
 
 DiffDriveLimits RobotParams::driveLimits() const {
   DiffDriveLimits l;

@@ -57,8 +57,8 @@ TEST(ControllerPreset, TheRobotOwnsFootprintAndLimits) {
 }
 
 TEST(ControllerPreset, APresetTunedForAnotherRobotNamesBothFiles) {
-  const std::string preset = writeTemp("terranav_tuned_for_disk.yaml",
-                                       "name: tuned\nrobot: {footprint_radius_m: 0.3}\n");
+  const std::string preset =
+      writeTemp("terranav_tuned_for_disk.yaml", "name: tuned\nrobot: {footprint_radius_m: 0.3}\n");
   const std::string robot_file = kDir + "robots/sim_robot.yaml";
   const RobotParams sim = loadRobotParams(robot_file);
   try {
@@ -71,14 +71,14 @@ TEST(ControllerPreset, APresetTunedForAnotherRobotNamesBothFiles) {
     EXPECT_NE(m.find("footprint_radius_m"), std::string::npos) << m;
   }
   // The same robot is fine.
-  EXPECT_NO_THROW(
-      resolveController(loadControllerPreset(preset), loadRobotParams(kDir + "robots/mppi_disk.yaml")));
+  EXPECT_NO_THROW(resolveController(loadControllerPreset(preset),
+                                    loadRobotParams(kDir + "robots/mppi_disk.yaml")));
 }
 
 TEST(ControllerPreset, AnExplicitOverrideReplacesTheRobotValueAndIsRecorded) {
-  const std::string preset = writeTemp(
-      "terranav_override.yaml",
-      "name: wide\nrobot_overrides: {footprint_radius_m: 0.3, max_v_mps: 0.4}\n");
+  const std::string preset =
+      writeTemp("terranav_override.yaml",
+                "name: wide\nrobot_overrides: {footprint_radius_m: 0.3, max_v_mps: 0.4}\n");
   const RobotParams sim = loadRobotParams(kDir + "robots/sim_robot.yaml");
   const ControllerSetup s = resolveController(loadControllerPreset(preset), sim);
   EXPECT_DOUBLE_EQ(s.terrain.costs.footprint_radius_m, 0.3);
@@ -89,13 +89,13 @@ TEST(ControllerPreset, AnExplicitOverrideReplacesTheRobotValueAndIsRecorded) {
   EXPECT_NE(described.find("footprint_radius_m 0.2 -> 0.3"), std::string::npos) << described;
   EXPECT_NE(described.find(preset), std::string::npos) << described;
   // An override outside the robot's keys or range is refused with the key.
-  EXPECT_THROW(loadControllerPreset(writeTemp("terranav_bad_override.yaml",
-                                              "robot_overrides: {wheels: 6}\n")),
+  EXPECT_THROW(loadControllerPreset(
+                   writeTemp("terranav_bad_override.yaml", "robot_overrides: {wheels: 6}\n")),
                InputError);
-  EXPECT_THROW(resolveController(loadControllerPreset(writeTemp(
-                                     "terranav_neg_override.yaml",
-                                     "robot_overrides: {footprint_radius_m: -1}\n")),
-                                 sim),
+  EXPECT_THROW(resolveController(
+                   loadControllerPreset(writeTemp("terranav_neg_override.yaml",
+                                                  "robot_overrides: {footprint_radius_m: -1}\n")),
+                   sim),
                InputError);
 }
 

@@ -29,8 +29,8 @@ TEST(GoldenRun, NormalDrawsAreBitExact) {
   RandomEngine rng(2024);
   Eigen::ArrayXf x(8);
   rng.fillNormal(x);
-  const float expected[8] = {0x1.90063ap-7f,  0x1.e2a64ep-3f, 0x1.7004d2p+0f,  -0x1.8dae6cp-4f,
-                            0x1.22d7bp+0f,   -0x1.8b7d62p+0f, -0x1.bdd562p-1f, 0x1.4f844p+0f};
+  const float expected[8] = {0x1.90063ap-7f, 0x1.e2a64ep-3f,  0x1.7004d2p+0f,  -0x1.8dae6cp-4f,
+                             0x1.22d7bp+0f,  -0x1.8b7d62p+0f, -0x1.bdd562p-1f, 0x1.4f844p+0f};
   for (int i = 0; i < 8; ++i) EXPECT_EQ(x[i], expected[i]) << i << ": " << hex(x[i]);
 }
 
@@ -42,7 +42,8 @@ TEST(GoldenRun, ShortMppiRunOnAConeIsBitExact) {
   ElevationMap map = makeFlatMap(g, 0.0);
   drawCone(map, Eigen::Vector2d::Zero(), 3.0, 1.0, 0.6, HeightCombine::kMax);
   const TerrainLayers layers = analyzeTerrain(map, TerrainAnalysisParams{});
-  for (TerrainMethod method : {TerrainMethod::kSlopeRoughness, TerrainMethod::kSlopeTraversability}) {
+  for (TerrainMethod method :
+       {TerrainMethod::kSlopeRoughness, TerrainMethod::kSlopeTraversability}) {
     CostParams costs;
     costs.method = method;
     const TerrainCostModel model(map, layers, costs);

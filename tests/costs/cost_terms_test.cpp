@@ -153,7 +153,7 @@ TEST(CostTerms, CriticalValuesAndClearanceMakeCollisions) {
   EXPECT_FALSE(st.stateAt(24 * 0.05 + 0.01, 1.0).collision);  // 0.30 m
   EXPECT_FLOAT_EQ(st.termValue("slope_traversability", 24 * 0.05 + 0.01, 1.0), 1.0f);
   EXPECT_FLOAT_EQ(st.termValue("slope_traversability", 15 * 0.05 + 0.01, 1.0), 0.0f);  // 0.75 m
-  const float d = 0.5f;                                               // ix = 20
+  const float d = 0.5f;                                                                // ix = 20
   EXPECT_NEAR(st.termValue("slope_traversability", 20 * 0.05 + 0.01, 1.0),
               (0.3f / d - 0.3f / 0.75f) / (1.0f - 0.3f / 0.75f), 1e-6);
   EXPECT_NEAR(st.stateCost(20 * 0.05 + 0.01, 1.0).cost,

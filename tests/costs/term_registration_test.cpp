@@ -28,7 +28,9 @@ class SpeedTerm final : public CostTermModel {
 };
 
 TermRegistration speedTerm() {
-  return {"speed", nullptr, {false, 1.0, 1.0},
+  return {"speed",
+          nullptr,
+          {false, 1.0, 1.0},
           {{"scale", 1.0, ParamRange::kPositive, "multiplies the speed"}},
           [](const TermSettings& s, const TermContext&) -> std::unique_ptr<CostTermModel> {
             return std::make_unique<SpeedTerm>(s.param("scale"));

@@ -8,8 +8,8 @@
 
 #include "terranav/core/error.hpp"
 #include "terranav/costs/terrain_cost_model.hpp"
-#include "terranav/costs/trajectory_cost.hpp"
 #include "terranav/costs/terrain_model.hpp"
+#include "terranav/costs/trajectory_cost.hpp"
 #include "terranav/navigation/path_follower.hpp"
 #include "terranav/planners/local/controller_preset.hpp"
 #include "terranav/terrain/terrain_analysis.hpp"
@@ -92,7 +92,8 @@ TEST(PathFollower, ConeIsDrivenAroundNeverOver) {
     const FollowResult r = w.run({1, {4.5, 0.0, M_PI}, {-4.5, -0.5, M_PI}});
     EXPECT_EQ(r.status, FollowStatus::kReached) << name;
     double highest = 0.0;
-    for (const Pose2& p : r.trajectory) highest = std::max(highest, *w.model->map().heightAt(p.position()));
+    for (const Pose2& p : r.trajectory)
+      highest = std::max(highest, *w.model->map().heightAt(p.position()));
     EXPECT_LT(highest, 0.05) << name;  // the flank starts at r = 3.5 m
     // Around, not through: the detour is longer than the 9 m straight line.
     EXPECT_GT(r.path_length_m, 10.0) << name;

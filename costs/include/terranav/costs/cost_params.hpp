@@ -50,7 +50,7 @@ struct CostTerm {
 /// One registered term's settings.
 struct TermSettings : CostTerm {
   const TermRegistration* spec = nullptr;
-  std::vector<double> values;  ///< the term's own parameters, in spec->params order
+  std::vector<double> values;    ///< the term's own parameters, in spec->params order
   std::string source = "costs";  ///< where the settings were read, for messages
   /// A parameter by key; throws InputError for an unknown key.
   double param(const char* key) const;

@@ -40,9 +40,8 @@ class ParamTable {
         {key, [member](const ConfigNode& n, T& v) { v.*member = n.as<I>(); },
          [member](const T& v) { return text(v.*member); },
          [member, key, min](const T& v, const std::string& source, const std::string& prefix) {
-           const bool ok = std::is_unsigned_v<I>
-                               ? (min <= 0 || v.*member >= static_cast<I>(min))
-                               : static_cast<long long>(v.*member) >= min;
+           const bool ok = std::is_unsigned_v<I> ? (min <= 0 || v.*member >= static_cast<I>(min))
+                                                 : static_cast<long long>(v.*member) >= min;
            TERRANAV_REQUIRE(ok, source, prefix + key, "must be at least " + std::to_string(min),
                             toText(v.*member));
          }});
@@ -58,26 +57,25 @@ class ParamTable {
   /// An enum member written and read by name.
   template <typename E>
   ParamTable& choice(const char* key, E T::*member, std::vector<std::pair<const char*, E>> names) {
-    entries_.push_back(
-        {key,
-         [member, names](const ConfigNode& n, T& v) {
-           const std::string s = n.as<std::string>();
-           std::string valid;
-           for (const auto& [name, value] : names) {
-             if (s == name) {
-               v.*member = value;
-               return;
-             }
-             valid += std::string(valid.empty() ? "" : ", ") + name;
-           }
-           n.fail("expected one of: " + valid);
-         },
-         [member, names](const T& v) {
-           for (const auto& [name, value] : names)
-             if (v.*member == value) return std::string(name);
-           return std::string("?");
-         },
-         nullptr});
+    entries_.push_back({key,
+                        [member, names](const ConfigNode& n, T& v) {
+                          const std::string s = n.as<std::string>();
+                          std::string valid;
+                          for (const auto& [name, value] : names) {
+                            if (s == name) {
+                              v.*member = value;
+                              return;
+                            }
+                            valid += std::string(valid.empty() ? "" : ", ") + name;
+                          }
+                          n.fail("expected one of: " + valid);
+                        },
+                        [member, names](const T& v) {
+                          for (const auto& [name, value] : names)
+                            if (v.*member == value) return std::string(name);
+                          return std::string("?");
+                        },
+                        nullptr});
     return *this;
   }
   /// A check across members, run by validate() after the per-key ones.

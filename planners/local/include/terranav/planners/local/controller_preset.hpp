@@ -20,11 +20,11 @@ struct ControllerPreset {
   std::string name;
   std::string description;
   std::string source_file;
-  MppiParams mppi;                 ///< limits are the robot's, set by resolveController
-  CostParams costs;                ///< robot values are the robot's, set by the terrain setup
-  TerrainAnalysisParams terrain;   ///< Sock parameters; the footprint radius is the robot's
-  RobotValues robot_expected;      ///< `robot:` values the preset was tuned for
-  RobotValues robot_overrides;     ///< `robot_overrides:` values that replace the robot's
+  MppiParams mppi;                ///< limits are the robot's, set by resolveController
+  CostParams costs;               ///< robot values are the robot's, set by the terrain setup
+  TerrainAnalysisParams terrain;  ///< Sock parameters; the footprint radius is the robot's
+  RobotValues robot_expected;     ///< `robot:` values the preset was tuned for
+  RobotValues robot_overrides;    ///< `robot_overrides:` values that replace the robot's
 };
 
 /// Loads a preset; keys name, description, mppi, costs, terrain, robot, robot_overrides.
