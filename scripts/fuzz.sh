@@ -6,14 +6,14 @@
 # build/fuzz/artifacts/<target>/. Prints executions and coverage per target and writes them to
 # build/fuzz/summary.txt. Exit status 1 if any target found a crash, a leak or a timeout.
 # Usage: scripts/fuzz.sh [SECONDS] [TARGET...]   (targets: authors_xml ascii_grid png_heightmap
-#        movingai point_cloud yaml_options)
+#        movingai point_cloud tum_trajectory yaml_options)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-600}
 shift || true
 targets=("$@")
 [[ ${#targets[@]} -gt 0 ]] || targets=(authors_xml ascii_grid png_heightmap movingai point_cloud
-                                        yaml_options)
+                                        tum_trajectory yaml_options)
 jobs=${JOBS:-$(nproc)}
 
 ./scripts/install-deps.sh
@@ -49,6 +49,7 @@ prepare_seeds() {
     authors_xml) copy_files "$dir" tests/fuzz/seeds/authors_xml/* "$cases"/*.xml ;;
     ascii_grid) copy_files "$dir" tests/fuzz/seeds/ascii_grid/* "$cases"/*.asc ;;
     movingai) copy_files "$dir" tests/fuzz/seeds/movingai/* tests/data/movingai/* ;;
+    tum_trajectory) copy_files "$dir" tests/fuzz/seeds/tum_trajectory/* "$cases"/tum_*.txt ;;
     png_heightmap)
       for png in "$cases"/*.png; do
         local side=${png%.png}.yaml

@@ -70,7 +70,7 @@ void writeMppiParams(const MppiParams& params, std::ostream& out, const std::str
 }
 
 MppiController::MppiController(const TrajectoryCost& cost, const MppiParams& params)
-    : cost_(cost), params_(params), model_((params.validate(), params.limits)) {
+    : cost_(&cost), params_(params), model_((params.validate(), params.limits)) {
   const int k = params_.batch_size, t = params_.time_steps;
   const int n = params_.threads;
   for (int b = 0; b < n; ++b) {
@@ -78,7 +78,7 @@ MppiController::MppiController(const TrajectoryCost& cost, const MppiParams& par
     block->offset = k * b / n;
     const int size = k * (b + 1) / n - block->offset;
     block->batch.resize(size, t);
-    block->scratch = cost_.makeScratch(size);
+    block->scratch = cost_->makeScratch(size);
     block->costs.resize(size);
     blocks_.push_back(std::move(block));
   }
@@ -88,6 +88,12 @@ MppiController::MppiController(const TrajectoryCost& cost, const MppiParams& par
 }
 
 MppiController::~MppiController() = default;
+
+void MppiController::setCost(const TrajectoryCost& cost) {
+  cost_ = &cost;
+  for (const auto& block : blocks_)
+    block->scratch = cost_->makeScratch(static_cast<int>(block->costs.size()));
+}
 
 void MppiController::reset(std::uint64_t seed) {
   for (std::size_t b = 0; b < blocks_.size(); ++b)
@@ -135,7 +141,7 @@ void MppiController::sampleAndScore(Block& block, bool first_block, bool first, 
     }
   }
   model_.rollout(pose, current, params_.model_dt, b);
-  cost_.evaluate(b, context, block.scratch, block.costs);
+  cost_->evaluate(b, context, block.scratch, block.costs);
 }
 
 MppiCommand MppiController::computeCommand(const Pose2& pose, const Twist& current,

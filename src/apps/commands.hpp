@@ -15,6 +15,8 @@ void addRenderCommand(CLI::App& app);
 void addAnalyzeCommand(CLI::App& app);
 /// `terranav follow`: one task with the MPPI path follower, rendered.
 void addFollowCommand(CLI::App& app);
+/// `terranav navigate`: a task or the route in the closed loop on the map being built.
+void addNavigateCommand(CLI::App& app);
 /// `terranav sim`: a task, the route or a path on the Bullet plant, with its events.
 void addSimCommand(CLI::App& app);
 /// `terranav bench table1`: the paper's Table 1 experiment; `command_line` (the program's

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   terranav::apps::addAnalyzeCommand(app);
   terranav::apps::addFollowCommand(app);
   terranav::apps::addSimCommand(app);
+  terranav::apps::addNavigateCommand(app);
   terranav::apps::addBenchTable1Command(app, command_line);
   terranav::apps::addBenchPhysicsCommand(app, command_line);
   terranav::apps::addPlanCommand(app);

@@ -17,6 +17,7 @@
 #include "terranav/navigation/run_setup.hpp"
 #include "terranav/planners/global/global_planner.hpp"
 #include "terranav/robot/chassis_collision.hpp"
+#include "terranav/robot/stability.hpp"
 
 namespace terranav {
 
@@ -160,22 +161,6 @@ Path drivePoses(const DrivePlan& plan, const DriveSettings& s) {
     }
   }
   return poses;
-}
-
-// The robot's base on the ground truth: on the plane fitted over its footprint disk, x axis
-// along the heading.
-Eigen::Isometry3d baseOnTruth(const ElevationMap& truth, double radius, const Pose2& p) {
-  const PlaneFit fit = referencePlaneFit(truth, p.position(), radius, true);
-  Eigen::Vector2d gradient = Eigen::Vector2d::Zero();
-  double z = truth.cellHeightAt(p.position()).value_or(0.0);
-  if (fit.valid) {
-    gradient = Eigen::Vector2d(fit.a, fit.b);
-    z = fit.c;
-  }
-  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-  base.linear() = robotAxesOnPlane(gradient, p.yaw);
-  base.translation() = Eigen::Vector3d(p.x, p.y, z);
-  return base;
 }
 
 // 1 in every cell within `radius` of one of the points.
@@ -341,11 +326,11 @@ RunPicture runDrive(const MapCase& mc, int drive_index, const MappingQualityOpti
   const Path poses = drivePoses(plan, s);
   RandomEngine camera_rng(runSeed(o.seed, mc.id, drive_index, static_cast<int>(noise)));
   OdometrySimulator odometry(r.drifting ? OdometryParams::drifting() : OdometryParams{},
-                             baseOnTruth(truth, radius, poses.front()),
+                             basePoseOnTerrain(truth, radius, poses.front()),
                              runSeed(o.seed, mc.id, drive_index, 8));
   std::vector<Eigen::Vector2d> cameras, path_points;
   for (std::size_t k = 0; k < poses.size(); ++k) {
-    const Eigen::Isometry3d base = baseOnTruth(truth, radius, poses[k]);
+    const Eigen::Isometry3d base = basePoseOnTerrain(truth, radius, poses[k]);
     if (k > 0) odometry.step(base);
     path_points.push_back(poses[k].position());
     if (k % s.steps_per_scan != 0 && k + 1 != poses.size()) continue;
@@ -368,10 +353,10 @@ RunPicture runDrive(const MapCase& mc, int drive_index, const MappingQualityOpti
   const FusedElevationMap& fused = mapper.fuse();
   r.fuse_s += std::chrono::duration<double>(Clock::now() - t0).count();
   ++r.drives;
-  r.final_position_error_m +=
-      (odometry.estimate().translation() - baseOnTruth(truth, radius, poses.back()).translation())
-          .head<2>()
-          .norm();
+  r.final_position_error_m += (odometry.estimate().translation() -
+                               basePoseOnTerrain(truth, radius, poses.back()).translation())
+                                  .head<2>()
+                                  .norm();
   const MaskLayer near = disksAround(truth.geometry(), cameras, s.near_range_m);
   const MaskLayer corridor = disksAround(truth.geometry(), path_points, s.corridor_half_width_m);
   const ElevationMap& raw = mapper.map();

@@ -38,11 +38,8 @@ std::string configName(const ConfigResult& r) {
 // Ground truth | fused map | error, side by side, for one run.
 void writeFigure(const MapCase& mc, const RunPicture& p, const std::string& path) {
   const ElevationMap& truth = mc.scenario.map;
-  viz::LayerFigureSpec spec;
-  spec.colour_bar_label = "elevation [m]";
+  viz::LayerFigureSpec spec = viz::elevationSpec("", truth);
   spec.width_px = 700;
-  if (const auto range = truth.heightRange())
-    spec.range = viz::ValueRange{range->first, range->second};
   std::vector<viz::Figure> panels;
   spec.title = mc.id + ": ground truth";
   panels.push_back(viz::elevationFigure(truth, spec));

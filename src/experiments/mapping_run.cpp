@@ -186,12 +186,10 @@ Path scanLine(const MappingRunOptions& o, const ElevationMap& truth, const Eigen
 
 void writeFigure(const MappingRunOptions& o, const MappingOutcome& m, const ElevationMap& fused,
                  const ElevationMap& truth) {
-  viz::LayerFigureSpec spec;
-  spec.title = m.name + ": elevation mapped from " + std::to_string(o.scans) + " depth scans";
-  spec.colour_bar_label = "elevation [m]";
-  if (const auto range = truth.heightRange())
-    spec.range = viz::ValueRange{range->first, range->second};
-  viz::Figure figure = viz::elevationFigure(fused, spec);
+  viz::Figure figure = viz::elevationFigure(
+      fused,
+      viz::elevationSpec(
+          m.name + ": elevation mapped from " + std::to_string(o.scans) + " depth scans", truth));
   viz::LineStyle line;
   line.colour = {0.85, 0.1, 0.1, 1.0};
   line.width_px = 2.0;

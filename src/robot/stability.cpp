@@ -19,6 +19,20 @@ Attitude attitudeOnPlane(const Eigen::Vector2d& gradient, double yaw_rad) {
   return attitudeOf(robotAxesOnPlane(gradient, yaw_rad));
 }
 
+Eigen::Isometry3d basePoseOnTerrain(const ElevationMap& map, double radius_m, const Pose2& p) {
+  const PlaneFit fit = referencePlaneFit(map, p.position(), radius_m, true);
+  Eigen::Vector2d gradient = Eigen::Vector2d::Zero();
+  double z = map.cellHeightAt(p.position()).value_or(0.0);
+  if (fit.valid) {
+    gradient = Eigen::Vector2d(fit.a, fit.b);
+    z = fit.c;
+  }
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.linear() = robotAxesOnPlane(gradient, p.yaw);
+  base.translation() = Eigen::Vector3d(p.x, p.y, z);
+  return base;
+}
+
 std::optional<SupportPlane> fitSupportPlane(const ElevationMap& map, const Eigen::Vector2d& p,
                                             double radius_m) {
   const PlaneFit fit = referencePlaneFit(map, p, radius_m);

@@ -18,6 +18,15 @@ Figure layerFigure(const Eigen::MatrixXf& layer, const GridGeometry& geometry,
   return figure;
 }
 
+LayerFigureSpec elevationSpec(const std::string& title, const ElevationMap& colours_from) {
+  LayerFigureSpec spec;
+  spec.title = title;
+  spec.colour_bar_label = "elevation [m]";
+  if (const auto range = colours_from.heightRange())
+    spec.range = ValueRange{range->first, range->second};
+  return spec;
+}
+
 Figure elevationFigure(const ElevationMap& map, const LayerFigureSpec& spec,
                        const HillshadeParams& hillshade) {
   const Eigen::MatrixXf relief = reliefShading(map.elevation(), map.resolution(), hillshade);

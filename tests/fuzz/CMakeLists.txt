@@ -6,6 +6,7 @@ set(_fuzz_targets
   png_heightmap=terranav::terrain
   movingai=terranav::planners
   point_cloud=terranav::mapping
+  tum_trajectory=terranav::mapping
   yaml_options=terranav::navigation,terranav::mapping)
 add_custom_target(fuzzers)
 foreach(_entry ${_fuzz_targets})

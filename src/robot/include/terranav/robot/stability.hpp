@@ -52,6 +52,11 @@ Attitude attitudeOf(const Eigen::Matrix3d& axes);
 std::optional<SupportPlane> fitSupportPlane(const ElevationMap& map, const Eigen::Vector2d& p,
                                             double radius_m);
 
+/// The robot's base frame standing at p on `map`: origin on the plane fitted over the known
+/// cells of the footprint disk (radius_m), x along the heading in that plane, z its normal. Off a
+/// fit (fewer than 3 known cells) it stands level at the cell's height (0 when unknown).
+Eigen::Isometry3d basePoseOnTerrain(const ElevationMap& map, double radius_m, const Pose2& p);
+
 /// The four edges of the wheels' support rectangle, in the order of the polygon's edges.
 enum class SupportEdge { kLeft = 0, kRear = 1, kRight = 2, kFront = 3 };
 /// "left", "rear", "right", "front".

@@ -25,6 +25,10 @@ struct LayerFigureSpec {
 Figure layerFigure(const Eigen::MatrixXf& layer, const GridGeometry& geometry,
                    const LayerFigureSpec& spec, const Eigen::MatrixXf* relief = nullptr);
 
+/// Spec of an elevation figure titled `title` whose colours span the height range of
+/// `colours_from` (e.g. the ground truth, so a built map and the truth share one colour bar).
+LayerFigureSpec elevationSpec(const std::string& title, const ElevationMap& colours_from);
+
 /// The elevation of a map with hillshade (light from the north-west), colour bar in metres.
 Figure elevationFigure(const ElevationMap& map, const LayerFigureSpec& spec,
                        const HillshadeParams& hillshade = {});

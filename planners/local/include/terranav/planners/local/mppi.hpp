@@ -81,6 +81,10 @@ class MppiController {
   MppiController& operator=(const MppiController&) = delete;
 
   const MppiParams& params() const { return params_; }
+  /// Scores with `cost` from now on (a new map in a closed loop), keeping the optimal sequence
+  /// for the warm start. Reallocates the scoring scratch: not for the hot loop.
+  void setCost(const TrajectoryCost& cost);
+
   /// Forgets the optimal sequence (next step is a cold start) and reseeds the noise.
   void reset(std::uint64_t seed);
   /// One control step from `pose` moving at `current` towards `goal` along `reference`.
@@ -95,7 +99,7 @@ class MppiController {
   void sampleAndScore(Block& block, bool first_block, bool first, bool cold, const Pose2& pose,
                       const Twist& current, const CostContext& context);
 
-  const TrajectoryCost& cost_;
+  const TrajectoryCost* cost_;
   MppiParams params_;
   DiffDriveModel model_;
   std::vector<std::unique_ptr<Block>> blocks_;

@@ -1,0 +1,37 @@
+#pragma once
+// `terranav navigate`: one task or the whole route of a scenario in the closed loop (mapping and
+// planning about 1 Hz, the local controller at 10 Hz, on the map being built; navigation_loop.hpp),
+// printed with progress and written as files: the trajectory CSV (and, on the Bullet plant, the
+// 3D trajectory and the events), the updates' log, the final live map, a figure of the
+// trajectory over the final map with the route dashed, and optionally one frame per update.
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+
+namespace terranav {
+
+/// What to run and where to write it.
+struct NavigationRunOptions {
+  std::string input;
+  std::string authors_data;
+  std::string source_dir;  ///< repository root holding scenarios/controllers/
+  std::string controller;  ///< MPPI preset name or file; empty: the scenario's, else terranav_sr
+  std::string planner = "thetastar";  ///< route, or a planner name (plannerNames())
+  std::string plant = "kinematic";
+  std::string odometry = "exact";  ///< exact or drifting
+  int task_id = -1;                ///< >= 0: this task
+  bool route = false;              ///< the scenario's route, waypoint after waypoint
+  std::uint64_t seed = 1;
+  double time_limit_s = 0.0;  ///< 0: automatic
+  std::string output;         ///< figure; empty: navigate_<name>_<task N|route>.png
+  std::string csv;            ///< trajectory CSV (x,y,yaw); siblings <stem>_updates.csv, ...
+  std::string map_output;     ///< final live map (.asc, .xml, .png, .tif); empty: none
+  std::string frames_dir;     ///< one PNG per update; empty: none
+};
+
+/// Runs it, prints one progress line per update and the outcome on `out`, writes the files.
+/// Throws InputError naming the option for a bad one (unless exactly one of task and route).
+void runNavigation(const NavigationRunOptions& options, std::ostream& out);
+
+}  // namespace terranav

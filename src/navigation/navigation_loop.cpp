@@ -1,0 +1,342 @@
+#include "terranav/navigation/navigation_loop.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <optional>
+
+#include "live_map.hpp"
+#include "terranav/core/error.hpp"
+#include "terranav/planners/global/global_planner.hpp"
+#include "terranav/robot/stability.hpp"
+#include "terranav/sim/kinematic_simulator.hpp"
+
+namespace terranav {
+
+using Clock = std::chrono::steady_clock;
+
+void NavigationOptions::validate(const std::string& source) const {
+  const auto positive = [&](double v, const char* key) {
+    TERRANAV_REQUIRE(std::isfinite(v) && v > 0.0, source, key, "must be positive", toText(v));
+  };
+  positive(control_dt_s, "control_dt_s");
+  positive(goal_tolerance_m, "goal_tolerance_m");
+  positive(planner_time_limit_s, "planner_time_limit_s");
+  positive(reference_length_m, "reference_length_m");
+  positive(stuck_min_progress_m, "stuck_min_progress_m");
+  TERRANAV_REQUIRE(std::isfinite(time_limit_s) && time_limit_s >= 0.0 && time_limit_s <= 1e6,
+                   source, "time_limit_s", "must be in [0, 1e6] s (0: automatic)",
+                   toText(time_limit_s));
+  for (const auto& [v, key] : {std::pair{control_steps_per_update, "control_steps_per_update"},
+                               {stuck_window_steps, "stuck_window_steps"},
+                               {blocked_steps_to_abort, "blocked_steps_to_abort"}})
+    TERRANAV_REQUIRE(v > 0 && v <= 1000000, source, key, "must be in [1, 1e6]", toText(v));
+  TERRANAV_REQUIRE(!planner.empty(), source, "planner", "must not be empty", "");
+  mapping.validate(source);
+}
+
+const char* toString(NavigationStatus status) {
+  switch (status) {
+    case NavigationStatus::kReached:
+      return "reached";
+    case NavigationStatus::kTimeout:
+      return "timeout";
+    case NavigationStatus::kStuck:
+      return "stuck";
+    case NavigationStatus::kBlocked:
+      return "blocked";
+    case NavigationStatus::kTipped:
+      return "tipped";
+  }
+  return "?";
+}
+
+ElevationMap inpaintUnknown(const ElevationMap& map) {
+  ElevationMap out = map;
+  const int nx = map.sizeX(), ny = map.sizeY();
+  std::vector<CellIndex> ring, next;
+  Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> queued =
+      Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic>::Zero(nx, ny);
+  const auto neighbours = [&](int ix, int iy, auto&& visit) {
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int x = ix + dx, y = iy + dy;
+        if ((dx != 0 || dy != 0) && x >= 0 && y >= 0 && x < nx && y < ny) visit(x, y);
+      }
+  };
+  // The first ring: unknown cells next to a known one.
+  for (int iy = 0; iy < ny; ++iy)
+    for (int ix = 0; ix < nx; ++ix) {
+      if (!map.isKnown(ix, iy)) continue;
+      neighbours(ix, iy, [&](int x, int y) {
+        if (!map.isKnown(x, y) && !queued(x, y)) {
+          queued(x, y) = 1;
+          ring.push_back({x, y});
+        }
+      });
+    }
+  if (ring.empty() && map.knownCount() == 0) {
+    out.elevation().setZero();
+    return out;
+  }
+  while (!ring.empty()) {
+    // Every cell of a ring takes the mean of the cells known before the ring (order-free).
+    std::vector<float> values(ring.size());
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      double sum = 0.0;
+      int n = 0;
+      neighbours(ring[i].ix, ring[i].iy, [&](int x, int y) {
+        if (out.isKnown(x, y)) sum += out.at(x, y), ++n;
+      });
+      values[i] = static_cast<float>(sum / std::max(n, 1));
+    }
+    next.clear();
+    for (std::size_t i = 0; i < ring.size(); ++i) out.at(ring[i].ix, ring[i].iy) = values[i];
+    for (const CellIndex& c : ring)
+      neighbours(c.ix, c.iy, [&](int x, int y) {
+        if (!out.isKnown(x, y) && !queued(x, y)) {
+          queued(x, y) = 1;
+          next.push_back({x, y});
+        }
+      });
+    ring.swap(next);
+  }
+  return out;
+}
+
+namespace {
+
+// The robot's true base: Bullet's chassis attitude over the truth's support plane, or the
+// kinematic robot standing on the truth.
+Eigen::Isometry3d trueBase(const Plant& plant, const ElevationMap& truth, double radius) {
+  Eigen::Isometry3d base = basePoseOnTerrain(truth, radius, plant.pose());
+  if (plant.kind() == PlantKind::kBullet && !plant.trajectory3d().empty()) {
+    const PoseSample3& s = plant.trajectory3d().back();
+    base.linear() = (Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ()) *
+                     Eigen::AngleAxisd(s.pitch, Eigen::Vector3d::UnitY()) *
+                     Eigen::AngleAxisd(s.roll, Eigen::Vector3d::UnitX()))
+                        .toRotationMatrix();
+  }
+  return base;
+}
+
+// The part of `path` ahead of `pose`: from the closest point on it, `length` metres on (at most
+// 60 vertices, within the controller's reference capacity).
+Path pathAhead(const Path& path, const Pose2& pose, double length) {
+  if (path.size() < 2) return path;
+  std::size_t best_segment = 0;
+  double best_d2 = INFINITY, best_t = 0.0;
+  const Eigen::Vector2d p = pose.position();
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const Eigen::Vector2d a = path[i].position(), d = path[i + 1].position() - a;
+    const double t =
+        d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+    const double d2 = (a + t * d - p).squaredNorm();
+    if (d2 < best_d2) best_d2 = d2, best_segment = i, best_t = t;
+  }
+  const Eigen::Vector2d a = path[best_segment].position();
+  const Eigen::Vector2d on = a + best_t * (path[best_segment + 1].position() - a);
+  Path ahead{{on.x(), on.y(), path[best_segment].yaw}};
+  double left = length;
+  for (std::size_t i = best_segment + 1; i < path.size() && left > 0 && ahead.size() < 60; ++i) {
+    left -= distance(ahead.back(), path[i]);
+    ahead.push_back(path[i]);
+  }
+  return ahead;
+}
+
+class Loop {
+ public:
+  Loop(const NavigationWorld& world, const Pose2& start, const Path& waypoints,
+       LocalController& controller, const NavigationOptions& options,
+       const std::function<void(const NavigationSnapshot&)>& on_update);
+  NavigationResult run();
+
+ private:
+  void mapAndPlan(int step);
+  void plan(NavigationUpdate& update, const ElevationMap& live);
+  Pose2 target() const { return waypoints_[waypoint_]; }
+  double timeLimit() const;
+  std::optional<NavigationStatus> controlStep();
+
+  const NavigationWorld& world_;
+  const Path& waypoints_;
+  LocalController& controller_;
+  const NavigationOptions& options_;
+  const std::function<void(const NavigationSnapshot&)>& on_update_;
+  std::unique_ptr<Plant> plant_;
+  std::unique_ptr<LiveMap> live_;
+  StuckDetector stuck_;
+  NavigationResult result_;
+  Path global_path_;
+  int waypoint_ = 0;
+  int blocked_run_ = 0;
+  bool replan_now_ = true;
+};
+
+Loop::Loop(const NavigationWorld& world, const Pose2& start, const Path& waypoints,
+           LocalController& controller, const NavigationOptions& options,
+           const std::function<void(const NavigationSnapshot&)>& on_update)
+    : world_(world),
+      waypoints_(waypoints),
+      controller_(controller),
+      options_(options),
+      on_update_(on_update),
+      stuck_(options.stuck_window_steps, options.stuck_min_progress_m) {
+  const GridGeometry& g = world.truth->geometry();
+  TERRANAV_REQUIRE(g.contains(start.position()), "navigate", "start", "is off the map",
+                   toText(start.x) + " " + toText(start.y));
+  TERRANAV_REQUIRE(!waypoints.empty(), "navigate", "waypoints", "needs at least one goal", "");
+  for (const Pose2& w : waypoints)
+    TERRANAV_REQUIRE(g.contains(w.position()), "navigate", "goal", "is off the map",
+                     toText(w.x) + " " + toText(w.y));
+  const DiffDriveLimits limits = world.robot->driveLimits();
+  plant_ = makePlant(world.plant, {world.truth, world.solids, world.robot}, limits, start,
+                     options.control_dt_s);
+  live_ = std::make_unique<LiveMap>(
+      *world.truth, options.mapping,
+      trueBase(*plant_, *world.truth, world.robot->footprint_radius_m), options.seed);
+}
+
+double Loop::timeLimit() const {
+  if (options_.time_limit_s > 0) return options_.time_limit_s;
+  double length = distance(plant_->pose(), waypoints_.front());
+  for (std::size_t i = 1; i < waypoints_.size(); ++i)
+    length += distance(waypoints_[i - 1], waypoints_[i]);
+  return 3.0 * length + 60.0;
+}
+
+void Loop::plan(NavigationUpdate& update, const ElevationMap& live) {
+  const Pose2 pose = live_->estimatedPose();
+  if (options_.planner == "route") {  // the paper's route mode: the line to the waypoint
+    Pose2 goal = target();
+    goal.yaw = std::atan2(goal.y - pose.y, goal.x - pose.x);
+    global_path_ = {pose, goal};
+    return;
+  }
+  const auto t0 = Clock::now();
+  const TerrainPlanningContext context(inpaintUnknown(live), world_.planning);
+  PlanRequest request;
+  request.planner = options_.planner;
+  request.start = pose;
+  request.goal = target();
+  request.time_limit_s = options_.planner_time_limit_s;
+  const PlanResult r = planPath(context, request);
+  update.planned = true;
+  update.plan = r.status;
+  if (isSolved(r.status) && r.path.size() >= 2) {
+    global_path_ = r.path;
+    ++result_.replans;
+  } else {
+    ++result_.plan_failures;
+    if (global_path_.empty()) global_path_ = {pose, target()};  // nothing better yet
+  }
+  update.planning_s = std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+void Loop::mapAndPlan(int step) {
+  NavigationUpdate update;
+  update.time_s = step * options_.control_dt_s;
+  update.waypoint = waypoint_;
+  const auto t0 = Clock::now();
+  const ElevationMap& live =
+      live_->update(trueBase(*plant_, *world_.truth, world_.robot->footprint_radius_m));
+  const auto t1 = Clock::now();
+  controller_.setMap(live);
+  const auto t2 = Clock::now();
+  update.mapping_s = std::chrono::duration<double>(t1 - t0).count();
+  update.controller_map_s = std::chrono::duration<double>(t2 - t1).count();
+  update.known_share =
+      static_cast<double>(live.knownCount()) / static_cast<double>(live.geometry().cellCount());
+  update.pose = live_->estimatedPose();
+  plan(update, live);
+  replan_now_ = false;
+  result_.updates.push_back(update);
+  if (on_update_) {
+    const Path& trajectory = plant_->trajectory();
+    on_update_({&result_.updates.back(), &live, &trajectory, &global_path_});
+  }
+}
+
+// One control period; a status when the run ends.
+std::optional<NavigationStatus> Loop::controlStep() {
+  const Pose2 pose = live_->estimatedPose();
+  if (options_.planner == "route") {
+    global_path_.front() = pose;  // the line always starts at the robot
+  }
+  const Path reference = pathAhead(global_path_, pose, options_.reference_length_m);
+  const auto t0 = Clock::now();
+  const LocalCommand command =
+      controller_.computeCommand(pose, plant_->velocity(), reference, target());
+  result_.control_time_s.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+  blocked_run_ = command.blocked ? blocked_run_ + 1 : 0;
+  result_.blocked_steps += command.blocked ? 1 : 0;
+  plant_->step(command.twist);
+  live_->move(trueBase(*plant_, *world_.truth, world_.robot->footprint_radius_m));
+  if (plant_->failed()) return NavigationStatus::kTipped;
+  if (blocked_run_ >= options_.blocked_steps_to_abort) return NavigationStatus::kBlocked;
+  // Progress and arrival are judged on the true pose.
+  const double to_target = distance(plant_->pose(), target());
+  if (to_target <= options_.goal_tolerance_m) {
+    ++result_.waypoints_reached;
+    if (waypoint_ + 1 == static_cast<int>(waypoints_.size())) return NavigationStatus::kReached;
+    ++waypoint_;
+    replan_now_ = true;
+    stuck_ = StuckDetector(options_.stuck_window_steps, options_.stuck_min_progress_m);
+    global_path_.clear();
+    return std::nullopt;
+  }
+  if (stuck_.update(to_target)) return NavigationStatus::kStuck;
+  return std::nullopt;
+}
+
+NavigationResult Loop::run() {
+  const auto t0 = Clock::now();
+  const int max_steps =
+      static_cast<int>(std::min(1e7, std::ceil(timeLimit() / options_.control_dt_s)));
+  NavigationStatus status = NavigationStatus::kTimeout;
+  mapAndPlan(0);
+  if (waypoints_.size() == 1 &&
+      distance(plant_->pose(), waypoints_.back()) <= options_.goal_tolerance_m) {
+    status = NavigationStatus::kReached;
+    result_.waypoints_reached = 1;
+  } else {
+    for (int step = 0; step < max_steps; ++step) {
+      if (replan_now_ || (step > 0 && step % options_.control_steps_per_update == 0))
+        mapAndPlan(step);
+      if (const auto end = controlStep()) {
+        status = *end;
+        break;
+      }
+    }
+  }
+  NavigationResult& r = result_;
+  r.status = status;
+  r.reached = status == NavigationStatus::kReached;
+  r.trajectory = plant_->trajectory();
+  r.trajectory3d = plant_->trajectory3d();
+  r.events = plant_->events();
+  r.steps = plant_->steps();
+  r.sim_time_s = r.steps * options_.control_dt_s;
+  r.path_length_m = pathLength(r.trajectory);
+  r.final_distance_m = distance(plant_->pose(), waypoints_.back());
+  r.final_map = live_->current();
+  r.last_global_path = global_path_;
+  r.wall_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  return std::move(result_);
+}
+
+}  // namespace
+
+NavigationResult navigate(const NavigationWorld& world, const Pose2& start, const Path& waypoints,
+                          LocalController& controller, const NavigationOptions& options,
+                          const std::function<void(const NavigationSnapshot&)>& on_update) {
+  options.validate();
+  TERRANAV_REQUIRE(world.truth != nullptr && world.robot != nullptr, "navigate", "world",
+                   "needs a ground-truth map and a robot", "");
+  Loop loop(world, start, waypoints, controller, options, on_update);
+  return loop.run();
+}
+
+}  // namespace terranav

@@ -1,0 +1,161 @@
+// The closed loop on small maps: a wall beyond the camera's first view is driven round once the
+// map shows it, runs repeat for a seed, the route mode visits its waypoints in order, the
+// planner's inpainting fills unknown cells from their known neighbours, and bad options and
+// goals are rejected by name.
+
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "terranav/core/error.hpp"
+#include "terranav/navigation/navigation_loop.hpp"
+#include "terranav/planners/local/controller_preset.hpp"
+
+namespace terranav {
+namespace {
+
+ControllerSetup setupOf(const std::string& preset, const RobotParams& robot) {
+  return resolveController(loadControllerPreset(std::string(TERRANAV_SOURCE_DIR) +
+                                                "/scenarios/controllers/" + preset + ".yaml"),
+                           robot);
+}
+
+// 9 x 4 m of flat ground at 5 cm; with a wall, a 0.3 m high wall 0.2 m thick at x = 5 from
+// y = 1.2 to the map's top edge, so the way round is below it.
+ElevationMap wallMap(bool wall) {
+  GridGeometry g;
+  g.resolution = 0.05;
+  g.size_x = 180;
+  g.size_y = 80;
+  ElevationMap map(g, Eigen::MatrixXf::Zero(g.size_x, g.size_y));
+  if (!wall) return map;
+  for (int iy = 0; iy < g.size_y; ++iy)
+    for (int ix = 0; ix < g.size_x; ++ix) {
+      const Eigen::Vector2d c = g.cellCenter({ix, iy});
+      if (c.x() > 4.9 && c.x() < 5.1 && c.y() > 1.2) map.at(ix, iy) = 0.3f;
+    }
+  return map;
+}
+
+bool inWall(const Pose2& p) { return p.x > 4.9 && p.x < 5.1 && p.y > 1.2; }
+
+struct LoopRun {
+  NavigationResult result;
+  bool first_map_knew_the_wall = false;
+};
+
+LoopRun runLoop(const ElevationMap& truth, const Pose2& start, const Path& waypoints,
+                const std::string& planner, std::uint64_t seed) {
+  const ControllerSetup setup = setupOf("terranav_sr", RobotParams{});
+  NavigationWorld world;
+  world.truth = &truth;
+  world.robot = &setup.terrain.robot;
+  world.planning = setup.terrain;
+  NavigationOptions options;
+  options.planner = planner;
+  options.seed = seed;
+  options.time_limit_s = 120.0;
+  const auto controller = makeMppiLocalController("MPPI-SR", setup, seed);
+  LoopRun run;
+  bool first = true;
+  run.result =
+      navigate(world, start, waypoints, *controller, options, [&](const NavigationSnapshot& s) {
+        if (!first) return;
+        first = false;
+        const GridGeometry& g = s.live_map->geometry();
+        for (int iy = 0; iy < g.size_y; ++iy)
+          for (int ix = 0; ix < g.size_x; ++ix)
+            if (s.live_map->isKnown(ix, iy) && s.live_map->at(ix, iy) > 0.1f)
+              run.first_map_knew_the_wall = true;
+      });
+  return run;
+}
+
+TEST(NavigationLoop, GoesRoundAWallTheFirstMapDidNotShow) {
+  const ElevationMap truth = wallMap(true);
+  const LoopRun run = runLoop(truth, {0.5, 2.0, 0.0}, {{8.0, 2.0, 0.0}}, "thetastar", 3);
+  EXPECT_FALSE(run.first_map_knew_the_wall);
+  const NavigationResult& r = run.result;
+  EXPECT_EQ(r.status, NavigationStatus::kReached) << toString(r.status);
+  EXPECT_LE(r.final_distance_m, 0.15);
+  bool went_below = false;
+  for (const Pose2& p : r.trajectory) {
+    EXPECT_FALSE(inWall(p)) << p.x << " " << p.y;
+    if (std::abs(p.x - 5.0) < 0.2 && p.y < 1.2) went_below = true;
+  }
+  EXPECT_TRUE(went_below);
+  EXPECT_GT(r.replans, 1);
+  EXPECT_FALSE(r.updates.empty());
+  // The live map grew while the robot drove.
+  EXPECT_GT(r.updates.back().known_share, r.updates.front().known_share);
+}
+
+TEST(NavigationLoop, SameSeedSameTrajectory) {
+  const ElevationMap truth = wallMap(true);
+  const Pose2 start{0.5, 2.0, 0.0};
+  const Path goal{{3.5, 0.8, 0.0}};
+  const NavigationResult a = runLoop(truth, start, goal, "thetastar", 5).result;
+  const NavigationResult b = runLoop(truth, start, goal, "thetastar", 5).result;
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  for (std::size_t i = 0; i < a.trajectory.size(); ++i) {
+    EXPECT_EQ(a.trajectory[i].x, b.trajectory[i].x);
+    EXPECT_EQ(a.trajectory[i].y, b.trajectory[i].y);
+    EXPECT_EQ(a.trajectory[i].yaw, b.trajectory[i].yaw);
+  }
+  EXPECT_EQ(a.status, NavigationStatus::kReached);
+}
+
+TEST(NavigationLoop, RouteModeVisitsTheWaypointsInOrder) {
+  const ElevationMap truth = wallMap(false);
+  const Path waypoints{{3.0, 2.0, 0.0}, {3.0, 0.8, 0.0}, {1.0, 1.0, 0.0}};
+  const NavigationResult r = runLoop(truth, {0.5, 2.0, 0.0}, waypoints, "route", 1).result;
+  EXPECT_EQ(r.status, NavigationStatus::kReached) << toString(r.status);
+  EXPECT_EQ(r.waypoints_reached, 3);
+  // Each waypoint was passed within the tolerance, in order.
+  std::size_t next = 0;
+  for (const Pose2& p : r.trajectory)
+    if (next < waypoints.size() && distance(p, waypoints[next]) <= 0.15) ++next;
+  EXPECT_EQ(next, waypoints.size());
+}
+
+TEST(NavigationLoop, InpaintingFillsUnknownCellsFromKnownNeighbours) {
+  GridGeometry g;
+  g.resolution = 1.0;
+  g.size_x = 5;
+  g.size_y = 1;
+  Eigen::MatrixXf h(5, 1);
+  const float nan = std::nanf("");
+  h << 1.0f, nan, nan, nan, 3.0f;
+  const ElevationMap filled = inpaintUnknown(ElevationMap(g, h));
+  EXPECT_FLOAT_EQ(filled.at(0, 0), 1.0f);
+  EXPECT_FLOAT_EQ(filled.at(4, 0), 3.0f);
+  EXPECT_FLOAT_EQ(filled.at(1, 0), 1.0f);  // first ring: its only known neighbour
+  EXPECT_FLOAT_EQ(filled.at(3, 0), 3.0f);
+  EXPECT_FLOAT_EQ(filled.at(2, 0), 2.0f);  // second ring: the mean of both sides
+  EXPECT_EQ(inpaintUnknown(ElevationMap(g, Eigen::MatrixXf::Constant(5, 1, nan))).knownCount(), 5);
+}
+
+TEST(NavigationLoop, RejectsBadOptionsAndGoalsByName) {
+  NavigationOptions o;
+  o.control_dt_s = 0.0;
+  EXPECT_THROW(
+      try { o.validate(); } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("control_dt_s"), std::string::npos);
+        throw;
+      },
+      InputError);
+  o = NavigationOptions{};
+  o.time_limit_s = std::nan("");
+  EXPECT_THROW(o.validate(), InputError);
+  const ElevationMap truth = wallMap(false);
+  try {
+    runLoop(truth, {0.5, 2.0, 0.0}, {{50.0, 2.0, 0.0}}, "thetastar", 1);
+    ADD_FAILURE() << "a goal off the map was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("goal"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace terranav
