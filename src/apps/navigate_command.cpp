@@ -24,9 +24,14 @@ void addNavigateCommand(CLI::App& app) {
   addIntegerOption(*cmd, "navigate", "--task", o->task_id, 0, std::numeric_limits<int>::max(),
                    "Task id");
   cmd->add_flag("--route", o->route, "Drive the scenario's route, waypoint after waypoint");
+  cmd->add_option("--local", o->local,
+                  "Local controller: mppi, or dwa (the dynamic window approach on the map "
+                  "binarised by the preset's cost terms, unknown cells blocked, 0.25 m inflation)")
+      ->capture_default_str();
   cmd->add_option("--controller", o->controller,
-                  "MPPI preset file or name in scenarios/controllers (default: the scenario's, "
-                  "else terranav_sr)");
+                  "Preset file or name in scenarios/controllers: MPPI's settings and costs, or the "
+                  "costs that binarise DWA's map (default: the scenario's, else terranav_sr; "
+                  "authors_st for DWA)");
   cmd->add_option("--planner", o->planner,
                   "Global planner on the live map (a name of `terranav plan --help`), or route: "
                   "the straight line to the next waypoint")

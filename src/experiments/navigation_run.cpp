@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
+#include <memory>
 #include <ostream>
 #include <sstream>
 
@@ -32,6 +33,8 @@ void checkOptions(const NavigationRunOptions& o) {
       o.planner == "route" || std::find(names.begin(), names.end(), o.planner) != names.end(),
       "navigate", "--planner", "unknown planner (valid: route, " + io::joined(names, ", ") + ")",
       o.planner);
+  TERRANAV_REQUIRE(o.local == "mppi" || o.local == "dwa", "navigate", "--local",
+                   "must be mppi or dwa", o.local);
   TERRANAV_REQUIRE(o.odometry == "exact" || o.odometry == "drifting", "navigate", "--odometry",
                    "must be exact or drifting", o.odometry);
   TERRANAV_REQUIRE(std::isfinite(o.time_limit_s) && o.time_limit_s >= 0.0 && o.time_limit_s <= 1e6,
@@ -105,6 +108,19 @@ void writeFigure(const ElevationMap& map, const ElevationMap& truth, const Path&
   figure.writePng(png);
 }
 
+// MPPI with the preset, or DWA on the map binarised by the preset's cost terms with the robot's
+// limits and inscribed radius.
+std::unique_ptr<LocalController> makeLocalController(const NavigationRunOptions& o,
+                                                     const ControllerPreset& preset,
+                                                     const ControllerSetup& setup) {
+  if (o.local == "mppi") return makeMppiLocalController("MPPI " + preset.name, setup, o.seed);
+  const RobotParams& robot = setup.terrain.robot;
+  DwaParams dwa;
+  dwa.limits = robot.driveLimits();
+  dwa.robot_radius_m = 0.5 * std::min(robot.length_m, robot.width_m);
+  return makeDwaLocalController("DWA on " + preset.name, setup.terrain, dwa);
+}
+
 }  // namespace
 
 void runNavigation(const NavigationRunOptions& o, std::ostream& out) {
@@ -113,11 +129,13 @@ void runNavigation(const NavigationRunOptions& o, std::ostream& out) {
   Pose2 start;
   Path waypoints;
   startAndWaypoints(o, scenario, start, waypoints);
+  const bool dwa = o.local == "dwa";
   const std::string preset_file =
-      o.controller.empty() && !scenario.controller_file.empty()
+      o.controller.empty() && !scenario.controller_file.empty() && !dwa
           ? scenario.controller_file
-          : controllerPresetPath(o.controller.empty() ? "terranav_sr" : o.controller, o.source_dir,
-                                 "navigate", "--controller");
+          : controllerPresetPath(
+                o.controller.empty() ? (dwa ? "authors_st" : "terranav_sr") : o.controller,
+                o.source_dir, "navigate", "--controller");
   const ControllerPreset preset = loadControllerPreset(preset_file);
   const ControllerSetup setup = resolveController(preset, scenario.robot);
   NavigationWorld world;
@@ -131,7 +149,7 @@ void runNavigation(const NavigationRunOptions& o, std::ostream& out) {
   options.seed = o.seed;
   options.time_limit_s = o.time_limit_s;
   if (o.odometry == "drifting") options.mapping.odometry = OdometryParams::drifting();
-  const auto controller = makeMppiLocalController(preset.name, setup, o.seed);
+  const auto controller = makeLocalController(o, preset, setup);
 
   const std::string name = displayName(scenario, o.input);
   const std::string what = o.route ? "route" : "task " + std::to_string(o.task_id);

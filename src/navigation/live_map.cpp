@@ -1,5 +1,6 @@
 #include "live_map.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "terranav/core/error.hpp"
@@ -14,6 +15,22 @@ ElevationMapperParams mapperParams(const LiveMappingOptions& o) {
   return p;
 }
 
+// The truth's rectangle at the live map's resolution (the same origin, whole cells covering it).
+GridGeometry liveGeometry(const GridGeometry& truth, double resolution_m) {
+  if (resolution_m <= 0.0) return truth;
+  TERRANAV_REQUIRE(
+      resolution_m >= 0.25 * truth.resolution, "navigate", "resolution_m",
+      "must be 0 or at least a quarter of the map's cell size " + toText(truth.resolution) + " m",
+      toText(resolution_m));
+  GridGeometry g = truth;
+  g.resolution = resolution_m;
+  g.size_x = std::max(
+      1, static_cast<int>(std::ceil(truth.size_x * truth.resolution / resolution_m - 1e-9)));
+  g.size_y = std::max(
+      1, static_cast<int>(std::ceil(truth.size_y * truth.resolution / resolution_m - 1e-9)));
+  return g;
+}
+
 }  // namespace
 
 void LiveMappingOptions::validate(const std::string& source) const {
@@ -23,6 +40,9 @@ void LiveMappingOptions::validate(const std::string& source) const {
       "camera_height_m", "must be in (0, 10] m", toText(camera_height_m));
   TERRANAV_REQUIRE(std::isfinite(camera_pitch_rad) && std::abs(camera_pitch_rad) < M_PI / 2, source,
                    "camera_pitch_rad", "must be within (-pi/2, pi/2)", toText(camera_pitch_rad));
+  TERRANAV_REQUIRE(std::isfinite(resolution_m) && resolution_m >= 0.0 && resolution_m <= 10.0,
+                   source, "resolution_m", "must be in [0, 10] m (0: the truth's)",
+                   toText(resolution_m));
   odometry.validate(source);
   mapperParams(*this).validate(source);
 }
@@ -32,7 +52,7 @@ LiveMap::LiveMap(const ElevationMap& truth, const LiveMappingOptions& options,
     : truth_(truth),
       options_(options),
       camera_(options.camera),
-      mapper_(truth.geometry(), mapperParams(options)),
+      mapper_(liveGeometry(truth.geometry(), options.resolution_m), mapperParams(options)),
       odometry_(options.odometry, true_base, deriveSeed(seed, 1)),
       camera_rng_(deriveSeed(seed, 2)) {
   mount_ = Eigen::Isometry3d::Identity();

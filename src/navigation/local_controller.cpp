@@ -12,6 +12,10 @@ class MppiLocalController final : public LocalController {
   MppiLocalController(std::string name, const ControllerSetup& setup, std::uint64_t seed)
       : name_(std::move(name)), setup_(setup.terrain), params_(setup.mppi) {
     params_.seed = seed;
+    // On a live map: a state on an unknown cell is a collision (the cost model's rule), but the
+    // plane fits and the Sock test of a known cell use its known neighbours only, so the border
+    // of what the camera has seen is not eroded by a footprint radius.
+    setup_.analysis.unknown_is_traversable = true;
   }
 
   const std::string& name() const override { return name_; }
@@ -45,7 +49,54 @@ class MppiLocalController final : public LocalController {
   std::unique_ptr<MppiController> controller_;
 };
 
+class DwaLocalController final : public LocalController {
+ public:
+  DwaLocalController(std::string name, const TerrainSetup& binarise, const DwaParams& params)
+      : name_(std::move(name)), binarise_(binarise), dwa_(params) {
+    // Unknown cells are blocked by the mask itself; the Sock test at the known cells next to them
+    // then uses the known neighbours only instead of blocking them too.
+    binarise_.analysis.unknown_is_traversable = true;
+  }
+
+  const std::string& name() const override { return name_; }
+
+  void setMap(const ElevationMap& live_map) override {
+    const TerrainModel model(live_map, binarise_);
+    dwa_.setMap(live_map.geometry(), binarisedFreeMask(model));
+    has_map_ = true;
+  }
+
+  LocalCommand computeCommand(const Pose2& pose, const Twist& current, const Path& reference,
+                              const Pose2& goal) override {
+    TERRANAV_REQUIRE(has_map_, name_, "map", "setMap() was not called", "");
+    const DwaCommand c = dwa_.computeCommand(pose, current, reference, goal);
+    return {c.twist, c.status == DwaStatus::kNoValidTrajectory};
+  }
+
+ private:
+  std::string name_;
+  TerrainSetup binarise_;
+  DwaController dwa_;
+  bool has_map_ = false;
+};
+
 }  // namespace
+
+MaskLayer binarisedFreeMask(const TerrainModel& model) {
+  const ElevationMap& map = model.map();
+  const MaskLayer& traversable = model.layers().traversable;
+  MaskLayer free = MaskLayer::Zero(map.sizeX(), map.sizeY());
+  for (int iy = 0; iy < map.sizeY(); ++iy)
+    for (int ix = 0; ix < map.sizeX(); ++ix)
+      free(ix, iy) = map.isKnown(ix, iy) && traversable(ix, iy) != 0 ? 1 : 0;
+  return free;
+}
+
+std::unique_ptr<LocalController> makeDwaLocalController(const std::string& name,
+                                                        const TerrainSetup& binarise,
+                                                        const DwaParams& params) {
+  return std::make_unique<DwaLocalController>(name, binarise, params);
+}
 
 std::unique_ptr<LocalController> makeMppiLocalController(const std::string& name,
                                                          const ControllerSetup& setup,

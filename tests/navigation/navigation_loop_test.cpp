@@ -46,8 +46,8 @@ struct LoopRun {
 };
 
 LoopRun runLoop(const ElevationMap& truth, const Pose2& start, const Path& waypoints,
-                const std::string& planner, std::uint64_t seed) {
-  const ControllerSetup setup = setupOf("terranav_sr", RobotParams{});
+                const std::string& planner, std::uint64_t seed, bool dwa = false) {
+  const ControllerSetup setup = setupOf(dwa ? "authors_st" : "terranav_sr", RobotParams{});
   NavigationWorld world;
   world.truth = &truth;
   world.robot = &setup.terrain.robot;
@@ -56,7 +56,11 @@ LoopRun runLoop(const ElevationMap& truth, const Pose2& start, const Path& waypo
   options.planner = planner;
   options.seed = seed;
   options.time_limit_s = 120.0;
-  const auto controller = makeMppiLocalController("MPPI-SR", setup, seed);
+  DwaParams dwa_params;
+  dwa_params.limits = setup.terrain.robot.driveLimits();
+  dwa_params.robot_radius_m = 0.5 * setup.terrain.robot.width_m;
+  const auto controller = dwa ? makeDwaLocalController("DWA", setup.terrain, dwa_params)
+                              : makeMppiLocalController("MPPI-SR", setup, seed);
   LoopRun run;
   bool first = true;
   run.result =
@@ -117,6 +121,36 @@ TEST(NavigationLoop, RouteModeVisitsTheWaypointsInOrder) {
   for (const Pose2& p : r.trajectory)
     if (next < waypoints.size() && distance(p, waypoints[next]) <= 0.15) ++next;
   EXPECT_EQ(next, waypoints.size());
+}
+
+// A brick across the straight line to the goal, with room on both sides.
+ElevationMap brickMap() {
+  ElevationMap map = wallMap(false);
+  const GridGeometry& g = map.geometry();
+  for (int iy = 0; iy < g.size_y; ++iy)
+    for (int ix = 0; ix < g.size_x; ++ix) {
+      const Eigen::Vector2d c = g.cellCenter({ix, iy});
+      if (c.x() > 3.0 && c.x() < 3.2 && std::abs(c.y() - 2.0) < 0.2) map.at(ix, iy) = 0.15f;
+    }
+  return map;
+}
+
+TEST(NavigationLoop, DwaFollowsTheLineOnFlatGround) {
+  const ElevationMap truth = wallMap(false);
+  const NavigationResult r =
+      runLoop(truth, {0.5, 2.0, 0.0}, {{4.0, 2.0, 0.0}}, "route", 1, true).result;
+  EXPECT_EQ(r.status, NavigationStatus::kReached) << toString(r.status);
+}
+
+TEST(NavigationLoop, DwaStopsInFrontOfABrickOnTheLine) {
+  const ElevationMap truth = brickMap();
+  const NavigationResult r =
+      runLoop(truth, {0.5, 2.0, 0.0}, {{6.0, 2.0, 0.0}}, "route", 1, true).result;
+  EXPECT_NE(r.status, NavigationStatus::kReached);
+  const Pose2& end = r.trajectory.back();
+  EXPECT_GT(end.x, 2.0) << "stopped long before the brick";
+  EXPECT_LT(end.x, 3.0) << "passed the brick";
+  for (const Pose2& p : r.trajectory) EXPECT_LT(p.x, 3.0 - 0.1);
 }
 
 TEST(NavigationLoop, InpaintingFillsUnknownCellsFromKnownNeighbours) {

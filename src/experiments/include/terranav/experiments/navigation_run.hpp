@@ -15,8 +15,11 @@ namespace terranav {
 struct NavigationRunOptions {
   std::string input;
   std::string authors_data;
-  std::string source_dir;  ///< repository root holding scenarios/controllers/
-  std::string controller;  ///< MPPI preset name or file; empty: the scenario's, else terranav_sr
+  std::string source_dir;      ///< repository root holding scenarios/controllers/
+  std::string local = "mppi";  ///< mppi or dwa
+  /// Preset name or file: MPPI's settings and costs, or for DWA the cost terms that binarise the
+  /// map. Empty: the scenario's, else terranav_sr (MPPI) or authors_st (DWA).
+  std::string controller;
   std::string planner = "thetastar";  ///< route, or a planner name (plannerNames())
   std::string plant = "kinematic";
   std::string odometry = "exact";  ///< exact or drifting

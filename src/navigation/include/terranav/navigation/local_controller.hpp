@@ -11,6 +11,7 @@
 #include "terranav/core/pose.hpp"
 #include "terranav/costs/terrain_model.hpp"
 #include "terranav/planners/local/controller_preset.hpp"
+#include "terranav/planners/local/dwa.hpp"
 #include "terranav/terrain/elevation_map.hpp"
 
 namespace terranav {
@@ -40,5 +41,15 @@ class LocalController {
 std::unique_ptr<LocalController> makeMppiLocalController(const std::string& name,
                                                          const ControllerSetup& setup,
                                                          std::uint64_t seed);
+
+/// The DWA baseline as the paper configured it: the live map binarised by the traversability
+/// of `binarise`'s analysis (Sock's Slope-Traversability mask, the paper's choice), unknown cells
+/// blocked, obstacles inflated by params.inflation_radius_m around the robot's radius.
+std::unique_ptr<LocalController> makeDwaLocalController(const std::string& name,
+                                                        const TerrainSetup& binarise,
+                                                        const DwaParams& params);
+
+/// The free mask DWA sees: 1 where the model's map cell is known and traversable.
+MaskLayer binarisedFreeMask(const TerrainModel& model);
 
 }  // namespace terranav

@@ -8,10 +8,12 @@
 // executes the command. Same seed, same inputs: the same trajectory (grid planners; OMPL's
 // anytime planners stop on wall time).
 //
-// Unknown cells: the local controller's terrain model counts them as collisions (it drives only
-// where the camera has looked); for the global planner they are filled from the known cells
-// around them (inpaintUnknown), so it plans optimistically through unexplored ground and the
-// next update corrects the path where the map shows otherwise.
+// Unknown cells: for the local controller a state on an unknown cell is a collision (it drives
+// only where the camera has looked), while the terrain measures of a known cell (plane fits,
+// Sock test, clearance) use its known neighbours only, so the border of the seen area is not
+// eroded by a footprint radius; DWA's binary map blocks unknown cells. For the global planner
+// they are filled from the known cells around them (inpaintUnknown), so it plans optimistically
+// through unexplored ground and the next update corrects the path where the map shows otherwise.
 
 #include <cstdint>
 #include <functional>
@@ -36,6 +38,10 @@ struct LiveMappingOptions {
   double camera_pitch_rad = 0.45;  ///< below the horizon
   OdometryParams odometry;         ///< exact by default
   ElevationMapperParams mapper;    ///< its noise model is replaced by the camera's
+  /// Cell size of the live map over the truth's rectangle, m; 0: the truth's. Coarser than the
+  /// camera's footprint on the ground (a 160 x 120 image leaves 2 cm cells sparse beyond 1-2 m)
+  /// so that a scan covers the cells it looks at.
+  double resolution_m = 0.05;
   bool fuse = true;  ///< hand the fused map (Fankhauser 2018) to planner and controller
 
   void validate(const std::string& source = "navigate") const;
