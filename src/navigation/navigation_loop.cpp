@@ -25,6 +25,13 @@ void NavigationOptions::validate(const std::string& source) const {
   positive(planner_time_limit_s, "planner_time_limit_s");
   positive(reference_length_m, "reference_length_m");
   positive(stuck_min_progress_m, "stuck_min_progress_m");
+  positive(backup_distance_m, "backup_distance_m");
+  positive(backup_speed_mps, "backup_speed_mps");
+  TERRANAV_REQUIRE(recovery_after_blocked_steps > 0 && recovery_after_blocked_steps <= 1000000,
+                   source, "recovery_after_blocked_steps", "must be in [1, 1e6]",
+                   toText(recovery_after_blocked_steps));
+  TERRANAV_REQUIRE(max_recoveries >= 0 && max_recoveries <= 1000000, source, "max_recoveries",
+                   "must be in [0, 1e6]", toText(max_recoveries));
   TERRANAV_REQUIRE(std::isfinite(time_limit_s) && time_limit_s >= 0.0 && time_limit_s <= 1e6,
                    source, "time_limit_s", "must be in [0, 1e6] s (0: automatic)",
                    toText(time_limit_s));
@@ -121,8 +128,9 @@ Eigen::Isometry3d trueBase(const Plant& plant, const ElevationMap& truth, double
   return base;
 }
 
-// The part of `path` ahead of `pose`: from the closest point on it, `length` metres on (at most
-// 60 vertices, within the controller's reference capacity).
+// The part of `path` ahead of `pose`: from the closest point on it, `length` metres on, ending
+// inside a segment where the length runs out (at most 60 vertices, within the controller's
+// reference capacity, unless the length is infinite).
 Path pathAhead(const Path& path, const Pose2& pose, double length) {
   if (path.size() < 2) return path;
   std::size_t best_segment = 0;
@@ -139,8 +147,17 @@ Path pathAhead(const Path& path, const Pose2& pose, double length) {
   const Eigen::Vector2d on = a + best_t * (path[best_segment + 1].position() - a);
   Path ahead{{on.x(), on.y(), path[best_segment].yaw}};
   double left = length;
-  for (std::size_t i = best_segment + 1; i < path.size() && left > 0 && ahead.size() < 60; ++i) {
-    left -= distance(ahead.back(), path[i]);
+  const std::size_t max_points = std::isfinite(length) ? 60 : path.size() + 1;
+  for (std::size_t i = best_segment + 1; i < path.size() && left > 0 && ahead.size() < max_points;
+       ++i) {
+    const double d = distance(ahead.back(), path[i]);
+    if (d > left) {  // the window ends inside this segment
+      const double t = left / d;
+      ahead.push_back({ahead.back().x + t * (path[i].x - ahead.back().x),
+                       ahead.back().y + t * (path[i].y - ahead.back().y), path[i].yaw});
+      break;
+    }
+    left -= d;
     ahead.push_back(path[i]);
   }
   return ahead;
@@ -159,6 +176,8 @@ class Loop {
   Pose2 target() const { return waypoints_[waypoint_]; }
   double timeLimit() const;
   std::optional<NavigationStatus> controlStep();
+  Twist command(const Pose2& pose);
+  Twist backUp();
 
   const NavigationWorld& world_;
   const Path& waypoints_;
@@ -172,6 +191,7 @@ class Loop {
   Path global_path_;
   int waypoint_ = 0;
   int blocked_run_ = 0;
+  int backup_steps_left_ = 0;
   bool replan_now_ = true;
 };
 
@@ -259,20 +279,41 @@ void Loop::mapAndPlan(int step) {
   }
 }
 
+// The local controller's command, and a recovery when it has been blocked for a while.
+Twist Loop::command(const Pose2& pose) {
+  // Route mode: the whole line to the waypoint, whose end is the goal (the paper's protocol).
+  const Path reference = pathAhead(
+      global_path_, pose, options_.planner == "route" ? INFINITY : options_.reference_length_m);
+  const auto t0 = Clock::now();
+  // The local goal is the end of the path ahead (the waypoint once it is within reach), so the
+  // goal terms pull along the path, not straight at a waypoint behind a detour.
+  const LocalCommand c =
+      controller_.computeCommand(pose, plant_->velocity(), reference, reference.back());
+  result_.control_time_s.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+  blocked_run_ = c.blocked ? blocked_run_ + 1 : 0;
+  result_.blocked_steps += c.blocked ? 1 : 0;
+  if (blocked_run_ >= options_.recovery_after_blocked_steps &&
+      result_.recoveries < options_.max_recoveries) {
+    ++result_.recoveries;
+    blocked_run_ = 0;
+    backup_steps_left_ = static_cast<int>(std::ceil(
+        options_.backup_distance_m / (options_.backup_speed_mps * options_.control_dt_s)));
+  }
+  return c.twist;
+}
+
+Twist Loop::backUp() {
+  --backup_steps_left_;
+  return {-options_.backup_speed_mps, 0.0};
+}
+
 // One control period; a status when the run ends.
 std::optional<NavigationStatus> Loop::controlStep() {
   const Pose2 pose = live_->estimatedPose();
   if (options_.planner == "route") {
     global_path_.front() = pose;  // the line always starts at the robot
   }
-  const Path reference = pathAhead(global_path_, pose, options_.reference_length_m);
-  const auto t0 = Clock::now();
-  const LocalCommand command =
-      controller_.computeCommand(pose, plant_->velocity(), reference, target());
-  result_.control_time_s.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
-  blocked_run_ = command.blocked ? blocked_run_ + 1 : 0;
-  result_.blocked_steps += command.blocked ? 1 : 0;
-  plant_->step(command.twist);
+  plant_->step(backup_steps_left_ > 0 ? backUp() : command(pose));
   live_->move(trueBase(*plant_, *world_.truth, world_.robot->footprint_radius_m));
   if (plant_->failed()) return NavigationStatus::kTipped;
   if (blocked_run_ >= options_.blocked_steps_to_abort) return NavigationStatus::kBlocked;
@@ -287,7 +328,11 @@ std::optional<NavigationStatus> Loop::controlStep() {
     global_path_.clear();
     return std::nullopt;
   }
-  if (stuck_.update(to_target)) return NavigationStatus::kStuck;
+  // Progress: along the global path when there is one (a detour may lead away from the target).
+  const double to_go = options_.planner == "route"
+                           ? to_target
+                           : pathLength(pathAhead(global_path_, plant_->pose(), INFINITY));
+  if (stuck_.update(to_go)) return NavigationStatus::kStuck;
   return std::nullopt;
 }
 

@@ -61,6 +61,13 @@ struct NavigationOptions {
   int stuck_window_steps = 300;     ///< no progress of stuck_min_progress_m within this: stuck
   double stuck_min_progress_m = 0.1;
   int blocked_steps_to_abort = 30;  ///< consecutive blocked control steps that end the run
+  /// Recovery (as Nav2's BackUp behaviour): after this many consecutive blocked steps the robot
+  /// backs up straight by backup_distance_m at backup_speed_mps, then the controller tries again;
+  /// at most max_recoveries times per run, 0 disables it.
+  int recovery_after_blocked_steps = 5;
+  double backup_distance_m = 0.15;
+  double backup_speed_mps = 0.1;
+  int max_recoveries = 5;
   LiveMappingOptions mapping;
   std::uint64_t seed = 1;  ///< camera noise and odometry; the controller has its own
 
@@ -123,6 +130,7 @@ struct NavigationResult {
   double path_length_m = 0.0;
   double final_distance_m = 0.0;  ///< to the last waypoint
   int blocked_steps = 0;
+  int recoveries = 0;                  ///< back-ups after blocked steps
   int replans = 0;                     ///< planner runs that returned a path
   int plan_failures = 0;               ///< planner runs that did not (the previous path was kept)
   std::vector<double> control_time_s;  ///< wall time of each local control computation
