@@ -22,6 +22,8 @@ void addSimCommand(CLI::App& app);
 /// `terranav bench table1`: the paper's Table 1 experiment; `command_line` (the program's
 /// arguments) goes into the provenance of its results.
 void addBenchTable1Command(CLI::App& app, const std::vector<std::string>& command_line);
+/// `terranav bench table2`: the paper's closed-loop experiment on sim_world.
+void addBenchTable2Command(CLI::App& app, const std::vector<std::string>& command_line);
 /// `terranav bench physics`: the paper's robot claims and critical slope angles in Bullet.
 void addBenchPhysicsCommand(CLI::App& app, const std::vector<std::string>& command_line);
 

@@ -114,11 +114,8 @@ std::unique_ptr<LocalController> makeLocalController(const NavigationRunOptions&
                                                      const ControllerPreset& preset,
                                                      const ControllerSetup& setup) {
   if (o.local == "mppi") return makeMppiLocalController("MPPI " + preset.name, setup, o.seed);
-  const RobotParams& robot = setup.terrain.robot;
-  DwaParams dwa;
-  dwa.limits = robot.driveLimits();
-  dwa.robot_radius_m = 0.5 * std::min(robot.length_m, robot.width_m);
-  return makeDwaLocalController("DWA on " + preset.name, setup.terrain, dwa);
+  return makeDwaLocalController("DWA on " + preset.name, setup.terrain,
+                                dwaParamsFor(setup.terrain.robot));
 }
 
 }  // namespace
@@ -138,12 +135,8 @@ void runNavigation(const NavigationRunOptions& o, std::ostream& out) {
                 o.source_dir, "navigate", "--controller");
   const ControllerPreset preset = loadControllerPreset(preset_file);
   const ControllerSetup setup = resolveController(preset, scenario.robot);
-  NavigationWorld world;
-  world.truth = &scenario.map;
-  world.solids = &scenario.solids;
-  world.robot = &setup.terrain.robot;
-  world.plant = parsePlantKind(o.plant, "navigate", "--plant");
-  world.planning = setup.terrain;
+  const NavigationWorld world =
+      scenarioNavigationWorld(scenario, setup, parsePlantKind(o.plant, "navigate", "--plant"));
   NavigationOptions options;
   options.planner = o.planner;
   options.seed = o.seed;

@@ -1,5 +1,7 @@
 #include "terranav/navigation/local_controller.hpp"
 
+#include <algorithm>
+
 #include "terranav/core/error.hpp"
 #include "terranav/costs/trajectory_cost.hpp"
 #include "terranav/planners/local/mppi.hpp"
@@ -90,6 +92,13 @@ MaskLayer binarisedFreeMask(const TerrainModel& model) {
     for (int ix = 0; ix < map.sizeX(); ++ix)
       free(ix, iy) = map.isKnown(ix, iy) && traversable(ix, iy) != 0 ? 1 : 0;
   return free;
+}
+
+DwaParams dwaParamsFor(const RobotParams& robot) {
+  DwaParams p;
+  p.limits = robot.driveLimits();
+  p.robot_radius_m = 0.5 * std::min(robot.length_m, robot.width_m);
+  return p;
 }
 
 std::unique_ptr<LocalController> makeDwaLocalController(const std::string& name,

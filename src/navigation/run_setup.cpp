@@ -26,4 +26,15 @@ TerrainSetup scenarioTerrainSetup(const Scenario& scenario, const std::string& p
   return resolveController(loadControllerPreset(preset_file), scenario.robot).terrain;
 }
 
+NavigationWorld scenarioNavigationWorld(const Scenario& scenario, const ControllerSetup& setup,
+                                        PlantKind plant) {
+  NavigationWorld world;
+  world.truth = &scenario.map;
+  world.solids = &scenario.solids;
+  world.robot = &setup.terrain.robot;
+  world.plant = plant;
+  world.planning = setup.terrain;
+  return world;
+}
+
 }  // namespace terranav

@@ -56,11 +56,9 @@ LoopRun runLoop(const ElevationMap& truth, const Pose2& start, const Path& waypo
   options.planner = planner;
   options.seed = seed;
   options.time_limit_s = 120.0;
-  DwaParams dwa_params;
-  dwa_params.limits = setup.terrain.robot.driveLimits();
-  dwa_params.robot_radius_m = 0.5 * setup.terrain.robot.width_m;
-  const auto controller = dwa ? makeDwaLocalController("DWA", setup.terrain, dwa_params)
-                              : makeMppiLocalController("MPPI-SR", setup, seed);
+  const auto controller =
+      dwa ? makeDwaLocalController("DWA", setup.terrain, dwaParamsFor(setup.terrain.robot))
+          : makeMppiLocalController("MPPI-SR", setup, seed);
   LoopRun run;
   bool first = true;
   run.result =

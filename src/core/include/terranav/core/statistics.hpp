@@ -16,4 +16,19 @@ double nearestRank(const std::vector<T>& sorted, double q) {
   return static_cast<double>(sorted[std::clamp<std::size_t>(k, 1, sorted.size()) - 1]);
 }
 
+/// A point estimate with a two-sided 95 % confidence interval.
+struct Interval {
+  double estimate = NAN;
+  double low = NAN;
+  double high = NAN;
+  int n = 0;
+};
+
+/// Mean of `values` with Student's t interval at 95 % (n >= 2; with one value the interval is
+/// that value, with none everything is NaN). Non-finite values are skipped.
+Interval meanInterval(const std::vector<double>& values);
+
+/// Share successes / n with the Wilson score interval at 95 % (n >= 1; NaN for n = 0).
+Interval wilsonInterval(int successes, int n);
+
 }  // namespace terranav

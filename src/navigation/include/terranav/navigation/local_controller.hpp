@@ -49,6 +49,10 @@ std::unique_ptr<LocalController> makeDwaLocalController(const std::string& name,
                                                         const TerrainSetup& binarise,
                                                         const DwaParams& params);
 
+/// The paper's DWA for `robot`: its limits, its inscribed radius (half the shorter side of the
+/// chassis) for collisions, 0.25 m inflation, DWB's critic weights.
+DwaParams dwaParamsFor(const RobotParams& robot);
+
 /// The free mask DWA sees: 1 where the model's map cell is known and traversable.
 MaskLayer binarisedFreeMask(const TerrainModel& model);
 

@@ -5,7 +5,9 @@
 #include <string>
 
 #include "terranav/costs/terrain_model.hpp"
+#include "terranav/navigation/navigation_loop.hpp"
 #include "terranav/navigation/scenario.hpp"
+#include "terranav/planners/local/controller_preset.hpp"
 
 namespace terranav {
 
@@ -17,5 +19,11 @@ std::string controllerPresetPath(const std::string& name_or_file, const std::str
 /// The scenario robot's terrain setup; with a preset file, that preset's costs, Sock parameters
 /// and robot sections applied (resolveController), as follow uses them.
 TerrainSetup scenarioTerrainSetup(const Scenario& scenario, const std::string& preset_file);
+
+/// The closed loop's world on a scenario: its map and solids as the ground truth, the preset's
+/// robot (overrides applied) on `plant`, and the preset's terrain setup for the planner. Refers
+/// to `scenario` and `setup`, which must outlive it.
+NavigationWorld scenarioNavigationWorld(const Scenario& scenario, const ControllerSetup& setup,
+                                        PlantKind plant);
 
 }  // namespace terranav

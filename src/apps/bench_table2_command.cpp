@@ -1,0 +1,44 @@
+// terranav bench table2: the paper's closed-loop experiment on sim_world (MPPI-SR, MPPI-ST and
+// DWA along the route, several seeds).
+
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "terranav/experiments/table2.hpp"
+
+namespace terranav::apps {
+
+void addBenchTable2Command(CLI::App& app, const std::vector<std::string>& command_line) {
+  auto o = std::make_shared<Table2Options>();
+  o->source_dir = sourceDirDefault();
+  CLI::App* cmd = benchGroup(app)->add_subcommand(
+      "table2",
+      "The paper's Table 2: MPPI-SR, MPPI-ST and DWA along the sim_world route in the "
+      "closed loop, several seeds");
+  cmd->add_option("--output", o->output_dir, "Output folder")->capture_default_str();
+  cmd->add_option("--methods", o->methods, "Methods (default all): mppi_sr mppi_st dwa");
+  cmd->add_option("--references", o->references,
+                  "References (default both): route (the paper's line to the next waypoint), "
+                  "global (Theta* on the live map)");
+  addIntegerOption(*cmd, "bench table2", "--seeds", o->seeds, 1, 1000, "Seeds per method");
+  addIntegerOption(*cmd, "bench table2", "--seed", o->seed, 0, kMaxSeed, "Base seed");
+  cmd->add_option("--plant", o->plant, "kinematic or bullet")->capture_default_str();
+  cmd->add_option("--time-limit", o->time_limit_s, "Simulated seconds per run")
+      ->capture_default_str();
+  auto no_resume = std::make_shared<bool>(false);
+  cmd->add_flag("--no-resume", *no_resume, "Recompute runs already in <output>/.runs");
+  cmd->add_option("--source-dir", o->source_dir,
+                  "Repository root holding scenarios/ (default: $TERRANAV_SOURCE_DIR or .)");
+  cmd->callback([o, no_resume, command_line] {
+    Table2Options options = *o;
+    options.resume = !*no_resume;
+    options.run_info = commandRunInfo(command_line);
+    runTable2(options, std::cout);
+  });
+}
+
+}  // namespace terranav::apps

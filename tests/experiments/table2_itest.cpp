@@ -1,0 +1,93 @@
+// bench table2 end to end on a short budget: the files are written, the outcome table names the
+// paper's claims, a rerun resumes every run from the store, the event detector finds the pit,
+// the ledge and a brick on hand-made trajectories, and bad options are rejected by name.
+
+#include <filesystem>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "../../src/experiments/table2_records.hpp"
+#include "terranav/core/atomic_file.hpp"
+#include "terranav/core/error.hpp"
+#include "terranav/experiments/table2.hpp"
+
+namespace terranav {
+namespace {
+
+namespace fs = std::filesystem;
+
+Table2Options quickOptions(const std::string& dir) {
+  Table2Options o;
+  o.source_dir = TERRANAV_SOURCE_DIR;
+  o.output_dir = dir;
+  o.methods = {"dwa"};
+  o.references = {"route"};
+  o.seeds = 1;
+  o.time_limit_s = 20.0;
+  return o;
+}
+
+TEST(Table2, WritesTheTablesAndResumes) {
+  const std::string dir = (fs::temp_directory_path() / "terranav_table2_itest").string();
+  fs::remove_all(dir);
+  std::ostringstream progress;
+  const Table2Summary first = runTable2(quickOptions(dir), progress);
+  EXPECT_EQ(first.runs, 1);
+  EXPECT_EQ(first.computed, 1);
+  for (const char* f : {"table2.md", "runs.csv", "README.md", "table2_route.png"})
+    EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
+  EXPECT_NE(first.markdown.find("DWA stops at a brick"), std::string::npos);
+  EXPECT_NE(first.markdown.find("26.2 m / 114 s / 21 ms"), std::string::npos) << first.markdown;
+  const std::string csv = readFile(dir + "/runs.csv");
+  std::ostringstream again;
+  const Table2Summary second = runTable2(quickOptions(dir), again);
+  EXPECT_EQ(second.resumed, 1);
+  EXPECT_EQ(second.computed, 0);
+  EXPECT_EQ(readFile(dir + "/runs.csv"), csv);  // the resumed run reports the same numbers
+  fs::remove_all(dir);
+}
+
+TEST(Table2, DetectsThePitTheLedgeAndABrick) {
+  table2::WorldFeatures f;
+  f.pit = {{0.3, 1.34}, {0.6, 1.64}};
+  f.ledge = {{-0.6, 1.4}, {-0.56, 1.6}};
+  f.steep_ramp = {{1.5, 1.0}, {2.1, 2.0}};
+  f.bricks = {{{1.0, -2.0}, {1.2, -1.6}}};
+  f.robot_half_diagonal_m = 0.15;
+  table2::RunRecord along_platform;
+  along_platform.trajectory = {{-1.0, 1.5, 0.0}, {0.0, 1.5, 0.0}, {0.45, 1.5, 0.0}};
+  table2::detectEvents(f, along_platform);
+  EXPECT_TRUE(along_platform.crossed_ledge);
+  EXPECT_TRUE(along_platform.entered_pit);
+  EXPECT_FALSE(along_platform.touched_brick);
+  EXPECT_FALSE(along_platform.entered_steep_ramp);
+  table2::RunRecord beside;
+  beside.trajectory = {{-1.0, 1.2, 0.0}, {0.0, 1.2, 0.0}, {0.9, -1.8, 0.0}};
+  table2::detectEvents(f, beside);
+  EXPECT_FALSE(beside.crossed_ledge);
+  EXPECT_FALSE(beside.entered_pit);
+  EXPECT_TRUE(beside.touched_brick);  // 0.1 m from the brick's side
+  EXPECT_NEAR(beside.end_to_brick_m, 0.1, 1e-9);
+  // The stored text reads back.
+  table2::RunRecord back;
+  ASSERT_TRUE(table2::RunRecord::parse(beside.serialise(), back));
+  EXPECT_EQ(back.trajectory.size(), 3u);
+  EXPECT_TRUE(back.touched_brick);
+}
+
+TEST(Table2, RejectsUnknownMethodsAndReferences) {
+  Table2Options o = quickOptions("x");
+  o.methods = {"teb"};
+  EXPECT_THROW(o.validate(), InputError);
+  o = quickOptions("x");
+  o.references = {"astar"};
+  EXPECT_THROW(o.validate(), InputError);
+  o = quickOptions("x");
+  o.seeds = 0;
+  EXPECT_THROW(o.validate(), InputError);
+}
+
+}  // namespace
+}  // namespace terranav
