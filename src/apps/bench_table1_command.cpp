@@ -41,6 +41,10 @@ void addBenchTable1Command(CLI::App& app, const std::vector<std::string>& comman
                    "Worker threads (0: all cores)");
   addIntegerOption(*cmd, "bench table1", "--seed", o.seed, 0, kMaxSeed,
                    "Base seed (per task: deriveSeed)");
+  cmd->add_option("--reference", o.reference,
+                  "line (the authors' straight line to the goal) or global (a Theta* path on the "
+                  "map with the method's costs)")
+      ->capture_default_str();
   cmd->add_option("--output", o.output_dir, "Output folder")->capture_default_str();
   cmd->add_option("--source-dir", o.source_dir,
                   "Repository root holding scenarios/ (default: $TERRANAV_SOURCE_DIR or .)");

@@ -17,6 +17,7 @@
 #include "terranav/core/error.hpp"
 #include "terranav/core/text_hash.hpp"
 #include "terranav/experiments/result_store.hpp"
+#include "terranav/planners/global/global_planner.hpp"
 
 namespace terranav {
 
@@ -68,7 +69,7 @@ std::unique_ptr<MapContext> loadMap(const MapSpec& spec, const Table1Options& op
 }
 
 std::unique_ptr<PairContext> loadPair(const MapContext& mc, const MethodSpec& method,
-                                      const std::string& scenarios) {
+                                      const std::string& scenarios, bool global) {
   auto pc = std::make_unique<PairContext>();
   pc->map = &mc;
   pc->method = &method;
@@ -77,6 +78,7 @@ std::unique_ptr<PairContext> loadPair(const MapContext& mc, const MethodSpec& me
   pc->setup = resolveController(pc->preset, mc.robot);
   pc->terrain = std::make_unique<TerrainModel>(mc.map, pc->setup.terrain);
   pc->cost = std::make_unique<TrajectoryCost>(pc->terrain->costModel());
+  if (global) pc->planning = std::make_unique<TerrainPlanningContext>(mc.map, pc->setup.terrain);
   return pc;
 }
 
@@ -95,6 +97,7 @@ Fingerprint pairFingerprint(const PairContext& pc, const Table1Options& o) {
          toText(pc.map->map.geometry().size_x) + " " + toText(pc.map->map.geometry().size_y));
   // Kinematic fingerprints stay as they were, so earlier stores resume.
   if (o.plant != PlantKind::kKinematic) fp.add("plant", toString(o.plant));
+  if (o.reference != "line") fp.add("reference", o.reference);
   return fp;
 }
 
@@ -110,7 +113,8 @@ std::vector<Job> makeJobs(const std::vector<std::unique_ptr<PairContext>>& pairs
            << t.goal.x << ' ' << t.goal.y << ' ' << t.goal.yaw;
       fp.add("task", task.str());
       const std::string suffix =
-          o.plant == PlantKind::kKinematic ? "" : std::string("_") + toString(o.plant);
+          (o.plant == PlantKind::kKinematic ? "" : std::string("_") + toString(o.plant)) +
+          (o.reference == "line" ? "" : "_" + o.reference);
       jobs.push_back({pc.get(), &t,
                       std::string(pc->map->spec->id) + "_" + pc->method->id + "_" +
                           std::to_string(t.id) + suffix,
@@ -130,9 +134,22 @@ TaskRecord runJob(const Job& job, const Table1Options& options, const ResultStor
   const MapContext& mc = *job.pair->map;
   const auto plant = makePlant(options.plant, {&mc.map, &mc.solids, &mc.robot}, params.limits,
                                job.task->start, options.follow.dt);
+  // Global reference: Theta* on the map with the method's costs; the straight line when it
+  // finds no path.
+  Path global_path;
+  if (job.pair->planning) {
+    PlanRequest request;
+    request.planner = "thetastar";
+    request.start = job.task->start;
+    request.start_yaw_given = true;
+    request.goal = job.task->goal;
+    const PlanResult plan = planPath(*job.pair->planning, request);
+    if (isSolved(plan.status)) global_path = plan.path;
+  }
   FollowResult f;
   try {
-    f = followTask(controller, mc.safety->validity(), *job.task, *plant, options.follow);
+    f = followTask(controller, mc.safety->validity(), *job.task, *plant, options.follow,
+                   global_path.size() >= 2 ? &global_path : nullptr);
   } catch (const InputError& e) {
     // followTask knows the task, not the file it came from: name the scenario here.
     throw InputError(mc.input_files.front() + ": " + e.what());
@@ -249,7 +266,8 @@ Table1Summary runTable1(const Table1Options& options, std::ostream& progress) {
   std::vector<std::unique_ptr<PairContext>> pairs;
   for (const auto& mc : maps)
     for (const std::string& id : method_ids)
-      pairs.push_back(loadPair(*mc, findMethod(id), options.source_dir + "/scenarios"));
+      pairs.push_back(loadPair(*mc, findMethod(id), options.source_dir + "/scenarios",
+                               options.reference == "global"));
 
   const std::vector<Job> jobs = makeJobs(pairs, options);
   const ResultStore store(options.output_dir + "/.runs", ".txt");

@@ -135,8 +135,12 @@ std::string tableHead(const Table1Options& o, const RunInfo& info) {
      << (bullet ? "the four-wheel robot in Bullet (1/240 s steps; the controller's model and "
                   "every other rule unchanged)"
                 : "kinematic unicycle")
-     << " at dt " << o.follow.dt
-     << " s, reference = straight line from the current pose to the goal rebuilt every step, "
+     << " at dt " << o.follow.dt << " s, reference = "
+     << (o.reference == "global"
+             ? "a Theta* path on the map with the method's terrain costs (planned once from "
+               "the start; its 3 m ahead of the robot, whose end is MPPI's goal; the straight "
+               "line where Theta* finds no path), "
+             : "straight line from the current pose to the goal rebuilt every step, ")
      << "success = within " << o.follow.goal_tolerance_m << " m of the goal in at most "
      << o.follow.max_steps << " steps. Safe success additionally requires every executed "
      << "pose to pass the shared pose-validity predicate (footprint cells known and Sock-"

@@ -67,6 +67,8 @@ void Table1Options::validate() const {
                    "must be zero (all cores) or positive", toText(threads));
   TERRANAV_REQUIRE(!output_dir.empty(), "bench table1", "--output", "must not be empty", "");
   follow.validate("bench table1");
+  TERRANAV_REQUIRE(reference == "line" || reference == "global", "bench table1", "--reference",
+                   "must be line or global", reference);
   for (const std::string& m : maps) table1::findMap(m);
   for (const std::string& m : methods) table1::findMethod(m);
 }

@@ -10,6 +10,7 @@
 #include "terranav/costs/terrain_model.hpp"
 #include "terranav/costs/trajectory_cost.hpp"
 #include "terranav/navigation/scenario.hpp"
+#include "terranav/planners/global/terrain_planning.hpp"
 #include "terranav/planners/local/controller_preset.hpp"
 #include "terranav/planners/local/mppi.hpp"
 #include "terranav/viz/figure.hpp"
@@ -68,6 +69,7 @@ struct PairContext {
   ControllerSetup setup;
   std::unique_ptr<TerrainModel> terrain;
   std::unique_ptr<TrajectoryCost> cost;
+  std::unique_ptr<TerrainPlanningContext> planning;  ///< for the global reference only
 };
 
 }  // namespace terranav::table1

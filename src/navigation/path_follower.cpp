@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "terranav/core/error.hpp"
+#include "terranav/navigation/path_window.hpp"
 #include "terranav/sim/kinematic_simulator.hpp"
 
 namespace terranav {
@@ -17,6 +18,8 @@ void FollowOptions::validate(const std::string& source) const {
                    toText(stuck_window_steps));
   TERRANAV_REQUIRE(blocked_steps_to_abort > 0, source, "blocked_steps_to_abort", "must be positive",
                    toText(blocked_steps_to_abort));
+  TERRANAV_REQUIRE(std::isfinite(reference_length_m) && reference_length_m > 0.0, source,
+                   "reference_length_m", "must be positive", toText(reference_length_m));
 }
 
 const char* toString(FollowStatus status) {
@@ -58,7 +61,8 @@ FollowResult followTask(MppiController& controller, const PoseValidity& validity
 }
 
 FollowResult followTask(MppiController& controller, const PoseValidity& validity,
-                        const NavTask& task, Plant& sim, const FollowOptions& options) {
+                        const NavTask& task, Plant& sim, const FollowOptions& options,
+                        const Path* global_path) {
   options.validate();
   requireOnMap(validity, task);
   FollowResult result;
@@ -86,12 +90,19 @@ FollowResult followTask(MppiController& controller, const PoseValidity& validity
       ended = true;
       break;
     }
-    reference[0] = sim.pose();
-    reference[1] = task.goal;
-    reference[1].yaw = std::atan2(task.goal.y - sim.pose().y, task.goal.x - sim.pose().x);
+    Pose2 goal = task.goal;
+    if (global_path != nullptr && global_path->size() >= 2) {
+      reference = pathAhead(*global_path, sim.pose(), options.reference_length_m);
+      if (distance(reference.back(), task.goal) > 1e-9) goal = reference.back();
+    } else {
+      reference.resize(2);
+      reference[0] = sim.pose();
+      reference[1] = task.goal;
+      reference[1].yaw = std::atan2(task.goal.y - sim.pose().y, task.goal.x - sim.pose().x);
+    }
     const auto t0 = std::chrono::steady_clock::now();
     const MppiCommand command =
-        controller.computeCommand(sim.pose(), sim.velocity(), reference, task.goal);
+        controller.computeCommand(sim.pose(), sim.velocity(), reference, goal);
     const auto t1 = std::chrono::steady_clock::now();
     result.control_time_s.push_back(std::chrono::duration<double>(t1 - t0).count());
     if (command.status == MppiStatus::kAllCollision) {

@@ -102,6 +102,25 @@ TEST(Table1, TheBulletPlantAddsPhysicalSafety) {
   fs::remove_all(dir);
 }
 
+TEST(Table1, TheGlobalReferenceIsItsOwnJob) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("terranav_table1_global_itest_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  Table1Options o = smallRun(dir.string(), 2);
+  o.methods = {"SR"};
+  o.figures = false;
+  std::ostringstream progress;
+  EXPECT_EQ(runTable1(o, progress).computed, 2);
+  o.reference = "global";
+  const Table1Summary global = runTable1(o, progress);
+  EXPECT_EQ(global.computed, 2);  // not the straight-line runs read back
+  EXPECT_EQ(global.resumed, 0);
+  EXPECT_NE(global.markdown.find("Theta* path"), std::string::npos) << global.markdown;
+  o.reference = "spline";
+  EXPECT_THROW(o.validate(), InputError);
+  fs::remove_all(dir);
+}
+
 TEST(Table1, UnknownIdsAreInputErrors) {
   Table1Options o = smallRun("/tmp/unused", 1);
   o.maps = {"map9"};

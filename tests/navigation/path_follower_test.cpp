@@ -62,11 +62,15 @@ struct World {
     model = std::make_unique<TerrainModel>(std::move(m), setup.terrain);
     cost = std::make_unique<TrajectoryCost>(model->costModel());
   }
-  FollowResult run(const NavTask& task, std::uint64_t seed = 3) const {
+  FollowResult run(const NavTask& task, std::uint64_t seed = 3,
+                   const Path* global_path = nullptr) const {
     MppiParams params = setup.mppi;
     params.seed = seed;
     MppiController c(*cost, params);
-    return followTask(c, model->validity(), task);
+    if (global_path == nullptr) return followTask(c, model->validity(), task);
+    const auto plant =
+        makePlant(PlantKind::kKinematic, {}, params.limits, task.start, FollowOptions{}.dt);
+    return followTask(c, model->validity(), task, *plant, FollowOptions{}, global_path);
   }
 };
 
@@ -84,6 +88,25 @@ TEST(PathFollower, StraightPathOnFlatMapReachesTheGoal) {
   EXPECT_GE(r.steps, 134);
   EXPECT_LT(r.path_length_m, 7.0 * 1.05);
   EXPECT_EQ(r.control_time_s.size(), static_cast<std::size_t>(r.steps));
+}
+
+TEST(PathFollower, AGlobalPathLeadsRoundAWallTheStraightLineRunsInto) {
+  // A wall 0.4 m high across the line from y = 0 to 2.2 of a 8 x 3 m map; the way round is
+  // at y > 2.2. Straight to the goal the robot stalls at the wall; along the path it gets there.
+  GridGeometry g;
+  g.resolution = 0.05;
+  g.size_x = 160;
+  g.size_y = 60;
+  ElevationMap map(g, Eigen::MatrixXf::Zero(160, 60));
+  for (int ix = 78; ix < 82; ++ix)
+    for (int iy = 0; iy < 44; ++iy) map.at(ix, iy) = 0.4f;
+  const World w(std::move(map), "authors_sr");
+  const NavTask task{0, {1.0, 1.0, 0.0}, {7.0, 1.0, 0.0}};
+  EXPECT_NE(w.run(task).status, FollowStatus::kReached);
+  const Path round{{1.0, 1.0, 0.0}, {3.0, 2.6, 0.0}, {5.0, 2.6, 0.0}, {7.0, 1.0, 0.0}};
+  const FollowResult r = w.run(task, 3, &round);
+  EXPECT_EQ(r.status, FollowStatus::kReached) << toString(r.status);
+  for (const Pose2& p : r.trajectory) EXPECT_FALSE(p.x > 3.8 && p.x < 4.2 && p.y < 2.3);
 }
 
 TEST(PathFollower, ConeIsDrivenAroundNeverOver) {

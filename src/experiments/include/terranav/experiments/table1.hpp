@@ -33,6 +33,9 @@ struct Table1Options {
   bool figures = true;  ///< write one PNG per map
   FollowOptions follow;
   PlantKind plant = PlantKind::kKinematic;  ///< the Bullet plant keys its jobs <...>_bullet
+  /// "line": the authors' straight line to the goal; "global": a Theta* path on the map with the
+  /// method's terrain costs, followed by its part ahead (jobs keyed <...>_global).
+  std::string reference = "line";
   RunInfo run_info;  ///< command, revision, machine for the table's header (resumed is set)
 
   void validate() const;

@@ -23,6 +23,7 @@ struct FollowOptions {
   int stuck_window_steps = 200;   ///< no progress of stuck_min_progress_m within this: stuck
   double stuck_min_progress_m = 0.1;
   int blocked_steps_to_abort = 30;  ///< consecutive all-collision steps that end the run
+  double reference_length_m = 3.0;  ///< with a global path: the part ahead given to MPPI
 
   void validate(const std::string& source = "follow") const;
 };
@@ -64,8 +65,12 @@ FollowResult followTask(MppiController& controller, const PoseValidity& validity
                         const NavTask& task, const FollowOptions& options = {});
 
 /// Same on a given plant, which must start at the task's start; the run also ends when the
-/// plant fails physically (FollowStatus::kTipped).
+/// plant fails physically (FollowStatus::kTipped). With a `global_path` (>= 2 poses, from the
+/// task's start to its goal) the reference is the part of it ahead of the robot
+/// (options.reference_length_m, path_window.hpp) and the goal MPPI scores against is that part's
+/// end, instead of the straight line to the task's goal.
 FollowResult followTask(MppiController& controller, const PoseValidity& validity,
-                        const NavTask& task, Plant& plant, const FollowOptions& options = {});
+                        const NavTask& task, Plant& plant, const FollowOptions& options = {},
+                        const Path* global_path = nullptr);
 
 }  // namespace terranav
