@@ -29,15 +29,8 @@ void addBenchTable2Command(CLI::App& app, const std::vector<std::string>& comman
   cmd->add_option("--plant", o->plant, "kinematic or bullet")->capture_default_str();
   cmd->add_option("--time-limit", o->time_limit_s, "Simulated seconds per run")
       ->capture_default_str();
-  auto no_resume = std::make_shared<bool>(false);
-  cmd->add_flag("--no-resume", *no_resume, "Recompute runs already in <output>/.runs");
-  cmd->add_option("--source-dir", o->source_dir,
-                  "Repository root holding scenarios/ (default: $TERRANAV_SOURCE_DIR or .)");
-  cmd->callback([o, no_resume, command_line] {
-    Table2Options options = *o;
-    options.resume = !*no_resume;
-    options.run_info = commandRunInfo(command_line);
-    runTable2(options, std::cout);
+  addResumableBenchTail(*cmd, o, command_line, [](const Table2Options& options, std::ostream& out) {
+    runTable2(options, out);
   });
 }
 

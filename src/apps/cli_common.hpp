@@ -9,6 +9,8 @@
 #include <functional>
 #include <initializer_list>
 #include <iosfwd>
+#include <iostream>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -96,6 +98,25 @@ int runApp(CLI::App& app, int argc, char** argv);
 
 /// The `bench` group of subcommands, created by the first command that needs it.
 CLI::App* benchGroup(CLI::App& app);
+
+/// The tail every resumable experiment command shares: --no-resume and --source-dir on `cmd`,
+/// and a callback that runs `run(options, std::cout)` on a copy of `*o` with `resume` and
+/// `run_info` (the command line's provenance) set. Options needs fields source_dir, resume and
+/// run_info.
+template <typename Options, typename Run>
+void addResumableBenchTail(CLI::App& cmd, const std::shared_ptr<Options>& o,
+                           const std::vector<std::string>& command_line, Run run) {
+  auto no_resume = std::make_shared<bool>(false);
+  cmd.add_flag("--no-resume", *no_resume, "Recompute runs already in <output>/.runs");
+  cmd.add_option("--source-dir", o->source_dir,
+                 "Repository root holding scenarios/ (default: $TERRANAV_SOURCE_DIR or .)");
+  cmd.callback([o, no_resume, command_line, run] {
+    Options options = *o;
+    options.resume = !*no_resume;
+    options.run_info = commandRunInfo(command_line);
+    run(options, std::cout);
+  });
+}
 
 /// Prints "<label>: k/n" on a stream each time another tenth of the work is done (and at the
 /// end), for long loops such as benchmark trials.

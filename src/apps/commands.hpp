@@ -24,6 +24,8 @@ void addSimCommand(CLI::App& app);
 void addBenchTable1Command(CLI::App& app, const std::vector<std::string>& command_line);
 /// `terranav bench table2`: the paper's closed-loop experiment on sim_world.
 void addBenchTable2Command(CLI::App& app, const std::vector<std::string>& command_line);
+/// `terranav bench variants`: randomised Table 1 maps, straight-line and global reference.
+void addBenchVariantsCommand(CLI::App& app, const std::vector<std::string>& command_line);
 /// `terranav bench physics`: the paper's robot claims and critical slope angles in Bullet.
 void addBenchPhysicsCommand(CLI::App& app, const std::vector<std::string>& command_line);
 

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   terranav::apps::addNavigateCommand(app);
   terranav::apps::addBenchTable1Command(app, command_line);
   terranav::apps::addBenchTable2Command(app, command_line);
+  terranav::apps::addBenchVariantsCommand(app, command_line);
   terranav::apps::addBenchPhysicsCommand(app, command_line);
   terranav::apps::addPlanCommand(app);
   terranav::apps::addMapCommand(app, command_line);
