@@ -208,8 +208,8 @@ std::string claimsTable(const std::vector<RunRecord>& runs, const std::string& r
 std::string numbersTable(const std::vector<RunRecord>& runs, const std::vector<std::string>& refs) {
   std::ostringstream md;
   md << "| method | reference | route completed | waypoints reached | path length, m | travel "
-        "time, s | control step, ms | paper: length / time / step |\n"
-        "|---|---|---|---|---|---|---|---|\n";
+        "time, s | control step, ms | times real time | paper: length / time / step |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& m : table2MethodIds())
     for (const std::string& ref : refs) {
       const Runs rs = select(runs, m, ref);
@@ -226,6 +226,12 @@ std::string numbersTable(const std::vector<RunRecord>& runs, const std::vector<s
          << " | " << withInterval(meanOf(rs, [](const RunRecord& r) { return r.path_length_m; }), 1)
          << " | " << withInterval(meanOf(rs, [](const RunRecord& r) { return r.travel_time_s; }), 1)
          << " | " << withInterval(meanOf(rs, [](const RunRecord& r) { return r.step_time_ms; }), 3)
+         << " | "
+         << withInterval(meanOf(rs,
+                                [](const RunRecord& r) {
+                                  return r.wall_time_s > 0 ? r.travel_time_s / r.wall_time_s : NAN;
+                                }),
+                         1)
          << " | " << paper << " |\n";
     }
   return md.str();
