@@ -129,8 +129,11 @@ std::string progressLine(const RunRecord& r, std::size_t done, std::size_t total
   s << "[" << done << "/" << total << "] " << label(r.method, r.reference) << ", seed "
     << r.seed_index << ": " << r.status << ", waypoints " << r.waypoints_reached << "/"
     << r.waypoints << std::fixed << std::setprecision(1) << ", " << r.path_length_m << " m, "
-    << r.travel_time_s << " s"
-    << (resumed ? " (resumed)" : ", " + io::doubleText(r.wall_time_s) + " s wall");
+    << r.travel_time_s << " s";
+  if (resumed)
+    s << " (resumed)";
+  else
+    s << ", " << r.wall_time_s << " s wall";
   return s.str();
 }
 
