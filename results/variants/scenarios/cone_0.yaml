@@ -1,0 +1,17 @@
+# A randomised variant of the paper's cone map, made by terranav bench variants (seed 1, variant 0).
+name: cone_0
+seed: 748783
+robot: mppi_disk
+terrain:
+  size: [10.0, 10.0]
+  resolution: 0.05
+  primitives:
+    - {type: cone, center: [0.37, -0.54], base_diameter: 6.05, top_diameter: 3.27, height: 2.14}
+tasks:
+  generate:
+    start_region: [4.5, 4.5, -2.0, 2.0]
+    goal_region: [-4.5, -4.5, -4.5, 4.5]
+    count: 20
+    heading: toward_goal
+    clearance_radius: 0.4
+    max_height_spread: 0.02
