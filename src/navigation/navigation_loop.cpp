@@ -25,6 +25,10 @@ void NavigationOptions::validate(const std::string& source) const {
   positive(goal_tolerance_m, "goal_tolerance_m");
   positive(planner_time_limit_s, "planner_time_limit_s");
   positive(reference_length_m, "reference_length_m");
+  TERRANAV_REQUIRE(std::isfinite(start_search_radius_m) && start_search_radius_m >= 0.0 &&
+                       start_search_radius_m <= 10.0,
+                   source, "start_search_radius_m", "must be in [0, 10] m",
+                   toText(start_search_radius_m));
   positive(stuck_min_progress_m, "stuck_min_progress_m");
   positive(backup_distance_m, "backup_distance_m");
   positive(backup_speed_mps, "backup_speed_mps");
@@ -208,7 +212,18 @@ void Loop::plan(NavigationUpdate& update, const ElevationMap& live) {
   request.start = pose;
   request.goal = target();
   request.time_limit_s = options_.planner_time_limit_s;
-  const PlanResult r = planPath(context, request);
+  PlanResult r = planPath(context, request);
+  // A robot pressed against an edge stands where no pose is valid for the planner: plan from the
+  // nearest valid pose around it (rings of 0.1 m up to start_search_radius_m) and go there first.
+  for (double radius = 0.1;
+       r.status == PlanStatus::kInvalidStart && radius <= options_.start_search_radius_m + 1e-9;
+       radius += 0.1)
+    for (int k = 0; k < 8 && r.status == PlanStatus::kInvalidStart; ++k) {
+      request.start = {pose.x + radius * std::cos(k * M_PI / 4),
+                       pose.y + radius * std::sin(k * M_PI / 4), pose.yaw};
+      r = planPath(context, request);
+      if (isSolved(r.status)) r.path.insert(r.path.begin(), pose);
+    }
   update.planned = true;
   update.plan = r.status;
   if (isSolved(r.status) && r.path.size() >= 2) {

@@ -57,6 +57,9 @@ struct NavigationOptions {
   /// paper's route mode); else a planner name of planPath, run on the inpainted live map.
   std::string planner = "thetastar";
   double planner_time_limit_s = 1.0;
+  /// When the robot's own pose is invalid for the planner (pressed against an edge), plan from
+  /// the nearest valid pose within this radius (rings of 0.1 m, eight directions); 0: do not.
+  double start_search_radius_m = 0.3;
   double reference_length_m = 3.0;  ///< the part of the path ahead handed to the controller
   int stuck_window_steps = 300;     ///< no progress of stuck_min_progress_m within this: stuck
   double stuck_min_progress_m = 0.1;
