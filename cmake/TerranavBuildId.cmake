@@ -5,15 +5,18 @@ set(_revision "unknown")
 set(_diff_hash "")
 find_program(_git git)
 if(_git)
-  execute_process(COMMAND ${_git} -C "${SOURCE_DIR}" describe --always --dirty --abbrev=12
+  execute_process(COMMAND ${_git} -C "${SOURCE_DIR}" describe --always --abbrev=12
                   OUTPUT_VARIABLE _described RESULT_VARIABLE _rc ERROR_QUIET
                   OUTPUT_STRIP_TRAILING_WHITESPACE)
   if(_rc EQUAL 0 AND NOT _described STREQUAL "")
     set(_revision "${_described}")
-    if(_revision MATCHES "-dirty$")
-      # Two dirty trees at the same commit differ in their diff: name it.
-      execute_process(COMMAND ${_git} -C "${SOURCE_DIR}" diff HEAD
-                      OUTPUT_VARIABLE _diff ERROR_QUIET)
+    # Dirty means a changed source, not a changed result: the programs rewrite results/, and a
+    # binary rebuilt after a run must still name the commit it was built from. Two dirty trees
+    # at the same commit differ in their diff: name it.
+    execute_process(COMMAND ${_git} -C "${SOURCE_DIR}" diff HEAD -- . ":(exclude)results"
+                    OUTPUT_VARIABLE _diff ERROR_QUIET)
+    if(NOT _diff STREQUAL "")
+      set(_revision "${_revision}-dirty")
       string(SHA256 _sha "${_diff}")
       string(SUBSTRING "${_sha}" 0 12 _diff_hash)
     endif()

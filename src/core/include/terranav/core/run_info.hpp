@@ -7,11 +7,12 @@
 
 namespace terranav {
 
-/// `git describe --always --dirty` of the source tree the binary was built from, or "unknown".
+/// `git describe --always` of the source tree the binary was built from, with "-dirty" when a
+/// file outside results/ differed from that commit, or "unknown".
 std::string buildRevision();
 
-/// buildRevision(), plus "+diff.<hash of git diff HEAD>" when the tree was dirty: two binaries
-/// with the same id were built from the same sources.
+/// buildRevision(), plus "+diff.<hash of git diff HEAD outside results/>" when the tree was
+/// dirty: two binaries with the same id were built from the same sources.
 std::string buildId();
 
 /// What produced a result file.
