@@ -13,11 +13,11 @@ class MppiLocalController final : public LocalController {
  public:
   MppiLocalController(std::string name, const ControllerSetup& setup, std::uint64_t seed)
       : name_(std::move(name)), setup_(setup.terrain), params_(setup.mppi) {
+    // The live map's unknown cells stay untraversable for the terrain measures too: a footprint
+    // that reaches unseen ground is a collision. Beyond a drop (the platform's edge seen from
+    // above) the lower ground stays unseen, and a fit over the known cells alone would call the
+    // edge flat: in Bullet the robot then drove off it.
     params_.seed = seed;
-    // On a live map: a state on an unknown cell is a collision (the cost model's rule), but the
-    // plane fits and the Sock test of a known cell use its known neighbours only, so the border
-    // of what the camera has seen is not eroded by a footprint radius.
-    setup_.analysis.unknown_is_traversable = true;
   }
 
   const std::string& name() const override { return name_; }

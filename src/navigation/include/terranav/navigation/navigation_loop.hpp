@@ -8,10 +8,10 @@
 // executes the command. Same seed, same inputs: the same trajectory (grid planners; OMPL's
 // anytime planners stop on wall time).
 //
-// Unknown cells: for the local controller a state on an unknown cell is a collision (it drives
-// only where the camera has looked), while the terrain measures of a known cell (plane fits,
-// Sock test, clearance) use its known neighbours only, so the border of the seen area is not
-// eroded by a footprint radius; DWA's binary map blocks unknown cells. For the global planner
+// Unknown cells: for MPPI a state whose footprint reaches an unknown cell is a collision (it
+// drives only where the camera has looked; unseen ground beyond a drop is not assumed flat);
+// DWA's binary map blocks unknown cells, and its Sock test of a known cell uses the known
+// neighbours only, so the seen area is eroded once, by DWA's own radius and inflation. For the global planner
 // they are filled from the known cells around them (inpaintUnknown), so it plans optimistically
 // through unexplored ground and the next update corrects the path where the map shows otherwise.
 
