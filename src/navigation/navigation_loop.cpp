@@ -148,6 +148,10 @@ class Loop {
   std::optional<NavigationStatus> controlStep();
   Twist command(const Pose2& pose);
   Twist backUp();
+  /// The plant's true base pose on the ground truth.
+  Eigen::Isometry3d robotBase() const {
+    return trueBase(*plant_, *world_.truth, world_.robot->footprint_radius_m);
+  }
 
   const NavigationWorld& world_;
   const Path& waypoints_;
@@ -184,9 +188,7 @@ Loop::Loop(const NavigationWorld& world, const Pose2& start, const Path& waypoin
   const DiffDriveLimits limits = world.robot->driveLimits();
   plant_ = makePlant(world.plant, {world.truth, world.solids, world.robot}, limits, start,
                      options.control_dt_s);
-  live_ = std::make_unique<LiveMap>(
-      *world.truth, options.mapping,
-      trueBase(*plant_, *world.truth, world.robot->footprint_radius_m), options.seed);
+  live_ = std::make_unique<LiveMap>(*world.truth, options.mapping, robotBase(), options.seed);
 }
 
 double Loop::timeLimit() const {
@@ -241,8 +243,7 @@ void Loop::mapAndPlan(int step) {
   update.time_s = step * options_.control_dt_s;
   update.waypoint = waypoint_;
   const auto t0 = Clock::now();
-  const ElevationMap& live =
-      live_->update(trueBase(*plant_, *world_.truth, world_.robot->footprint_radius_m));
+  const ElevationMap& live = live_->update(robotBase());
   const auto t1 = Clock::now();
   controller_.setMap(live);
   const auto t2 = Clock::now();
@@ -295,7 +296,7 @@ std::optional<NavigationStatus> Loop::controlStep() {
     global_path_.front() = pose;  // the line always starts at the robot
   }
   plant_->step(backup_steps_left_ > 0 ? backUp() : command(pose));
-  live_->move(trueBase(*plant_, *world_.truth, world_.robot->footprint_radius_m));
+  live_->move(robotBase());
   if (plant_->failed()) return NavigationStatus::kTipped;
   if (blocked_run_ >= options_.blocked_steps_to_abort) return NavigationStatus::kBlocked;
   // Progress and arrival are judged on the true pose.

@@ -11,9 +11,10 @@
 // Unknown cells: for MPPI a state whose footprint reaches an unknown cell is a collision (it
 // drives only where the camera has looked; unseen ground beyond a drop is not assumed flat);
 // DWA's binary map blocks unknown cells, and its Sock test of a known cell uses the known
-// neighbours only, so the seen area is eroded once, by DWA's own radius and inflation. For the global planner
-// they are filled from the known cells around them (inpaintUnknown), so it plans optimistically
-// through unexplored ground and the next update corrects the path where the map shows otherwise.
+// neighbours only, so the seen area is eroded once, by DWA's own radius and inflation. For the
+// global planner they are filled from the known cells around them (inpaintUnknown), so it plans
+// optimistically through unexplored ground and the next update corrects the path where the map
+// shows otherwise.
 
 #include <cstdint>
 #include <functional>
