@@ -13,6 +13,7 @@ pkg_check_modules(TERRANAV_CAIRO REQUIRED IMPORTED_TARGET cairo)
 # Bullet through pkg-config: Debian's BulletConfig.cmake carries relative paths. Float build.
 pkg_check_modules(TERRANAV_BULLET REQUIRED IMPORTED_TARGET bullet)
 find_package(Threads REQUIRED)
+find_package(SQLite3 REQUIRED)         # target: SQLite::SQLite3 (libsqlite3-dev; study databases)
 
 # OMPL 1.5.2 exports variables only: wrap them once in an imported target.
 find_package(ompl REQUIRED)

@@ -10,6 +10,7 @@ packages=(
   libompl-dev ompl-demos
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libboost-program-options-dev libode-dev
   libgdal-dev gdal-bin  # gdal-bin: tests against gdal_translate and gdalinfo
+  libsqlite3-dev  # study databases
   libgtest-dev libgmock-dev libbenchmark-dev
   pcl-tools  # tests only: PCL's own converters write the binary clouds the readers are checked against
 )

@@ -21,7 +21,10 @@ const ParamTable<TerrainAnalysisParams>& analysisTable() {
 }  // namespace
 
 ControllerPreset loadControllerPreset(const std::string& path) {
-  const ConfigNode root = ConfigNode::loadFile(path);
+  return readControllerPreset(ConfigNode::loadFile(path), path);
+}
+
+ControllerPreset readControllerPreset(const ConfigNode& root, const std::string& path) {
   root.allowOnly({"name", "description", "mppi", "costs", "terrain", "robot", "robot_overrides"});
   ControllerPreset preset;
   preset.source_file = path;

@@ -29,6 +29,9 @@ void addBenchVariantsCommand(CLI::App& app, const std::vector<std::string>& comm
 /// `terranav bench physics`: the paper's robot claims and critical slope angles in Bullet.
 void addBenchPhysicsCommand(CLI::App& app, const std::vector<std::string>& command_line);
 
+/// `terranav study`: a cost-function study from a study file; `study merge`, `study report`.
+void addStudyCommand(CLI::App& app, const std::vector<std::string>& command_line);
+
 /// `terranav plan`: one global planning query (grid or OMPL planner), printed and rendered.
 void addPlanCommand(CLI::App& app);
 /// `terranav map`: elevation mapping from simulated depth scans, compared with the ground truth.

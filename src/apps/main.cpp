@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   terranav::apps::addBenchTable2Command(app, command_line);
   terranav::apps::addBenchVariantsCommand(app, command_line);
   terranav::apps::addBenchPhysicsCommand(app, command_line);
+  terranav::apps::addStudyCommand(app, command_line);
   terranav::apps::addPlanCommand(app);
   terranav::apps::addMapCommand(app, command_line);
   terranav::apps::addFuseCommand(app, command_line);

@@ -1,5 +1,7 @@
 #include "terranav/core/statistics.hpp"
 
+#include "terranav/core/random.hpp"
+
 namespace terranav {
 namespace {
 
@@ -46,6 +48,45 @@ Interval wilsonInterval(int successes, int n) {
   r.low = std::max(0.0, centre - half);
   r.high = std::min(1.0, centre + half);
   return r;
+}
+
+Interval bootstrapMeanInterval(const std::vector<double>& values, std::uint64_t seed,
+                               int resamples) {
+  std::vector<double> x;
+  for (double v : values)
+    if (std::isfinite(v)) x.push_back(v);
+  Interval r;
+  r.n = static_cast<int>(x.size());
+  if (x.empty()) return r;
+  double sum = 0.0;
+  for (double v : x) sum += v;
+  r.estimate = sum / r.n;
+  if (r.n == 1 || resamples < 2) {
+    r.low = r.high = r.estimate;
+    return r;
+  }
+  RandomEngine rng(seed);
+  std::vector<double> means(static_cast<std::size_t>(resamples));
+  for (double& m : means) {
+    double s = 0.0;
+    for (int i = 0; i < r.n; ++i) s += x[static_cast<std::size_t>(rng.uniform() * r.n)];
+    m = s / r.n;
+  }
+  std::sort(means.begin(), means.end());
+  r.low = nearestRank(means, 0.025);
+  r.high = nearestRank(means, 0.975);
+  return r;
+}
+
+double mcnemarExactP(int only_a, int only_b) {
+  const int n = only_a + only_b, k = std::min(only_a, only_b);
+  if (n <= 0) return 1.0;
+  // P(X <= k) for X ~ Binomial(n, 1/2), summed in log space (n may be thousands).
+  double tail = 0.0;
+  for (int i = 0; i <= k; ++i)
+    tail += std::exp(std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0) -
+                     n * std::log(2.0));
+  return std::min(1.0, 2.0 * tail);
 }
 
 }  // namespace terranav

@@ -72,7 +72,8 @@ double resolveAxisMax(const BarChartSpec& spec) {
   if (!std::isnan(spec.axis_max)) return spec.axis_max;
   double top = spec.axis_min;
   for (const BarRow& row : spec.rows)
-    if (std::isfinite(row.value)) top = std::max(top, row.value);
+    for (double v : {row.value, row.high})
+      if (std::isfinite(v)) top = std::max(top, v);
   for (double v : spec.reference_lines) top = std::max(top, v);
   double span = top - spec.axis_min;
   if (span <= 0.0) span = 0.1 * std::max(1.0, std::abs(spec.axis_min));
@@ -157,14 +158,18 @@ Plan makePlan(const BarChartSpec& spec, cairo_t* measure) {
   // most half of what the labels leave (notes that still do not fit go inside their bar).
   pen.font(kNoteFont);
   std::vector<double> fraction(spec.rows.size(), 0.0), note_w(spec.rows.size(), 0.0);
+  std::vector<double> note_fraction(spec.rows.size(), 0.0);  // the bar's or the whisker's end
   double right = pen.px(24.0);
   for (std::size_t i = 0; i < spec.rows.size(); ++i) {
     const double v = spec.rows[i].value;
     note_w[i] = pen.textWidth(spec.rows[i].note);
     if (std::isnan(v)) continue;
     fraction[i] = std::clamp((v - lo) / span, 0.0, 1.0);
+    const double end = std::isfinite(spec.rows[i].high) ? std::max(v, spec.rows[i].high) : v;
+    note_fraction[i] = std::clamp((end - lo) / span, 0.0, 1.0);
     const double room = spec.width_px - edge - left - gap - (v > hi ? arrow : 0.0) - note_w[i];
-    if (fraction[i] > 0.0) right = std::max(right, spec.width_px - left - room / fraction[i]);
+    if (note_fraction[i] > 0.0)
+      right = std::max(right, spec.width_px - left - room / note_fraction[i]);
   }
   right = std::min(right, 0.5 * (spec.width_px - left));
   const double plot_w = std::floor(spec.width_px - left - right);
@@ -177,7 +182,8 @@ Plan makePlan(const BarChartSpec& spec, cairo_t* measure) {
     layout.centre_y.push_back(cy);
     layout.bars.push_back({left, cy - bar_h / 2, std::round(fraction[i] * plot_w), bar_h});
     double x = left + gap + (v < lo ? arrow : 0.0);
-    if (fraction[i] > 0.0) x = left + layout.bars[i].width + gap + (v > hi ? arrow : 0.0);
+    if (note_fraction[i] > 0.0)
+      x = left + std::round(note_fraction[i] * plot_w) + gap + (v > hi ? arrow : 0.0);
     const bool fits = x + note_w[i] <= spec.width_px - pen.px(4.0);
     const bool inside = !fits && layout.bars[i].width >= note_w[i] + 2 * gap;
     plan.note_x.push_back(inside ? left + layout.bars[i].width - gap - note_w[i] : x);
@@ -253,6 +259,30 @@ void drawText(const BarChartSpec& spec, const Plan& plan, const Pen& pen, cairo_
   }
 }
 
+// Interval whiskers with end caps, clipped to the axis.
+void drawWhiskers(const BarChartSpec& spec, const BarChartLayout& layout, const Pen& pen,
+                  cairo_t* cr) {
+  const double lo = layout.axis.min, hi = layout.axis.max;
+  const auto xOf = [&](double v) {
+    return layout.plot.x0 + (v - lo) / (hi - lo) * layout.plot.width;
+  };
+  pen.colour(kInk);
+  cairo_set_line_width(cr, pen.px(1.5));
+  for (std::size_t i = 0; i < spec.rows.size(); ++i) {
+    const BarRow& r = spec.rows[i];
+    if (!std::isfinite(r.low) || !std::isfinite(r.high)) continue;
+    const double x0 = xOf(std::clamp(r.low, lo, hi)), x1 = xOf(std::clamp(r.high, lo, hi));
+    const double cy = layout.centre_y[i], cap = 0.25 * layout.bars[i].height;
+    cairo_move_to(cr, x0, cy);
+    cairo_line_to(cr, x1, cy);
+    cairo_move_to(cr, x0, cy - cap);
+    cairo_line_to(cr, x0, cy + cap);
+    cairo_move_to(cr, x1, cy - cap);
+    cairo_line_to(cr, x1, cy + cap);
+  }
+  cairo_stroke(cr);
+}
+
 void draw(const BarChartSpec& spec, const Plan& plan, cairo_t* cr) {
   const Pen pen{cr, plan.scale};
   const BarChartLayout& layout = plan.layout;
@@ -302,6 +332,8 @@ void draw(const BarChartSpec& spec, const Plan& plan, cairo_t* cr) {
     }
   }
   cairo_fill(cr);
+
+  drawWhiskers(spec, layout, pen, cr);
 
   pen.colour(kReference);
   cairo_set_line_width(cr, pen.px(1.5));

@@ -45,3 +45,10 @@ foreach(_case ${_cases})
                        ENVIRONMENT "${TERRANAV_TEST_ENV}" TIMEOUT ${_cli_timeout}
                        SKIP_REGULAR_EXPRESSION "TERRANAV_TEST_SKIPPED")
 endforeach()
+
+# A study killed mid-run resumes with nothing lost and nothing run twice.
+math(EXPR _kill_timeout "180 * ${TERRANAV_TEST_SLOWDOWN}")
+add_test(NAME apps.study_kill_resume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_kill_resume.sh $<TARGET_FILE:terranav>)
+set_tests_properties(apps.study_kill_resume PROPERTIES LABELS integration
+                     ENVIRONMENT "${TERRANAV_TEST_ENV}" TIMEOUT ${_kill_timeout})

@@ -171,5 +171,40 @@ TEST_F(BarChartTest, BadInputNamesTheKeyAndTheValue) {
   EXPECT_NO_THROW(encodeBarChartPng(spec));
 }
 
+TEST_F(BarChartTest, AnIntervalIsAWhiskerWithCapsAtItsEnds) {
+  BarChartSpec spec;
+  spec.axis_max = 100.0;
+  BarRow row{"a", 50.0, "50 %"};
+  row.low = 30.0;
+  row.high = 80.0;
+  spec.rows = {row, {"b", 50.0, "no interval"}};
+  const BarChartLayout layout = barChartLayout(spec);
+  const RasterImage image = render(spec);
+  const double per_unit = layout.plot.width / 100.0;
+  const int y = static_cast<int>(layout.centre_y[0]);
+  const auto dark = [&](int x, int yy) {  // ink, possibly anti-aliased over a pixel edge
+    for (int dy = -1; dy <= 1; ++dy) {
+      const Rgba c = image.pixel(x, yy + dy);
+      if (c.r < 0.5 && c.g < 0.5 && c.b < 0.5) return true;
+    }
+    return false;
+  };
+  // The whisker runs on past the bar's end to the high value, and the cap stands above the line.
+  const int high_x = static_cast<int>(std::lround(layout.plot.x0 + 80.0 * per_unit));
+  const int cap_y = y - static_cast<int>(0.2 * layout.bars[0].height);
+  bool line = false, cap = false;
+  for (int dx = -2; dx <= 2; ++dx) {
+    line |= dark(high_x - 20 + dx, y);
+    cap |= dark(high_x + dx, cap_y);
+  }
+  EXPECT_TRUE(line);
+  EXPECT_TRUE(cap);
+  // The row without an interval has nothing dark past its bar.
+  const int y_b = static_cast<int>(layout.centre_y[1]);
+  bool any = false;
+  for (int dx = -2; dx <= 2; ++dx) any |= dark(high_x - 20 + dx, y_b);
+  EXPECT_FALSE(any);
+}
+
 }  // namespace
 }  // namespace terranav::viz

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace terranav {
@@ -30,5 +31,16 @@ Interval meanInterval(const std::vector<double>& values);
 
 /// Share successes / n with the Wilson score interval at 95 % (n >= 1; NaN for n = 0).
 Interval wilsonInterval(int successes, int n);
+
+/// Mean of `values` with the percentile bootstrap interval at 95 % (`resamples` resamples drawn
+/// from `seed`, so the interval is reproducible). Non-finite values are skipped; one value gives
+/// that value, none NaN. For paired comparisons pass the per-pair differences.
+Interval bootstrapMeanInterval(const std::vector<double>& values, std::uint64_t seed,
+                               int resamples = 2000);
+
+/// Two-sided exact McNemar test of paired successes: `only_a` pairs where A succeeded and B
+/// failed, `only_b` the reverse; the p-value of the binomial test of only_a against
+/// Binomial(only_a + only_b, 1/2) (1 when there is no discordant pair).
+double mcnemarExactP(int only_a, int only_b);
 
 }  // namespace terranav

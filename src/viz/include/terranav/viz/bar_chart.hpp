@@ -16,6 +16,10 @@ struct BarRow {
   std::string label;  ///< drawn left of the plot, right-aligned
   double value = std::numeric_limits<double>::quiet_NaN();  ///< NaN: no bar (the note still shows)
   std::string note;  ///< drawn right of the bar's end, or at the plot's left when there is no bar
+  /// An interval around the value (e.g. 95 % confidence), drawn as a whisker with end caps;
+  /// NaN: none. The note then starts right of the whisker.
+  double low = std::numeric_limits<double>::quiet_NaN();
+  double high = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// What a bar chart shows. Values off the axis are clipped at its ends and marked with a small

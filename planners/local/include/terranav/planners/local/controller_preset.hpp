@@ -7,6 +7,7 @@
 
 #include <string>
 
+#include "terranav/core/yaml_config.hpp"
 #include "terranav/costs/cost_params.hpp"
 #include "terranav/costs/terrain_model.hpp"
 #include "terranav/planners/local/mppi.hpp"
@@ -30,6 +31,9 @@ struct ControllerPreset {
 /// Loads a preset; keys name, description, mppi, costs, terrain, robot, robot_overrides.
 /// Throws InputError naming the file and key.
 ControllerPreset loadControllerPreset(const std::string& path);
+/// The same from parsed YAML (e.g. a preset with a study's overrides applied); `path` becomes
+/// the preset's source_file.
+ControllerPreset readControllerPreset(const ConfigNode& root, const std::string& path);
 
 /// A preset applied to a robot: the terrain setup (robot with overrides, analysis, costs) and
 /// the MPPI parameters with the robot's limits.

@@ -1,0 +1,323 @@
+// terranav study report: tables, comparisons and figures from a study database.
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <map>
+#include <ostream>
+#include <set>
+#include <sstream>
+
+#include "study_db.hpp"
+#include "terranav/core/atomic_file.hpp"
+#include "terranav/core/error.hpp"
+#include "terranav/core/statistics.hpp"
+#include "terranav/core/text_hash.hpp"
+#include "terranav/experiments/study.hpp"
+#include "terranav/viz/bar_chart.hpp"
+
+namespace terranav {
+
+namespace fs = std::filesystem;
+
+namespace study {
+namespace {
+
+constexpr int kMaxEffectLevels = 12;
+
+std::string levelsText(const TrialRow& r) {
+  std::string s;
+  for (const auto& [k, v] : r.levels) s += (s.empty() ? "" : ";") + k + "=" + v;
+  return s.empty() ? "-" : s;
+}
+
+std::string pct(const Interval& i) {
+  if (std::isnan(i.estimate)) return "-";
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(1) << 100 * i.estimate << " [" << 100 * i.low << ", "
+    << 100 * i.high << "]";
+  return o.str();
+}
+
+std::string num(double v, int digits) {
+  if (!std::isfinite(v)) return "-";
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(digits) << v;
+  return o.str();
+}
+
+std::string mean(const Interval& i, int digits) {
+  if (std::isnan(i.estimate)) return "-";
+  return num(i.estimate, digits) + " [" + num(i.low, digits) + ", " + num(i.high, digits) + "]";
+}
+
+/// Rates and means of a set of trials.
+struct Stats {
+  int n = 0, physical_n = 0;
+  Interval reached, safe, physically_safe, length, time;
+  double control_ms = NAN;
+};
+
+Stats statsOf(const std::vector<const TrialRow*>& rows, const std::string& key) {
+  Stats s;
+  s.n = static_cast<int>(rows.size());
+  int reached = 0, safe = 0, physical = 0;
+  std::vector<double> length, time, control;
+  for (const TrialRow* r : rows) {
+    reached += r->reached;
+    safe += r->reached && r->safe;
+    if (r->physically_safe >= 0) ++s.physical_n, physical += r->physically_safe;
+    if (r->reached && r->safe) length.push_back(r->path_length_m), time.push_back(r->sim_time_s);
+    if (r->control_mean_ms > 0) control.push_back(r->control_mean_ms);
+  }
+  s.reached = wilsonInterval(reached, s.n);
+  s.safe = wilsonInterval(safe, s.n);
+  s.physically_safe = wilsonInterval(physical, s.physical_n);
+  s.length = bootstrapMeanInterval(length, hashText(key + "/length"));
+  s.time = bootstrapMeanInterval(time, hashText(key + "/time"));
+  if (!control.empty()) s.control_ms = meanInterval(control).estimate;
+  return s;
+}
+
+/// Trials grouped by (family, levels, method); "all" pools the families.
+using Groups = std::map<std::string,
+                        std::map<std::string, std::map<std::string, std::vector<const TrialRow*>>>>;
+
+Groups groupRows(const std::vector<TrialRow>& rows, bool pool) {
+  Groups g;
+  for (const TrialRow& r : rows) {
+    g[r.family][levelsText(r)][r.method].push_back(&r);
+    if (pool) g["all"][levelsText(r)][r.method].push_back(&r);
+  }
+  return g;
+}
+
+/// The method order of the database (first appearance in trial order).
+std::vector<std::string> methodOrder(const std::vector<TrialRow>& rows) {
+  std::vector<std::string> out;
+  for (const TrialRow& r : rows)
+    if (std::find(out.begin(), out.end(), r.method) == out.end()) out.push_back(r.method);
+  return out;
+}
+
+void writeCells(const Groups& groups, const std::vector<std::string>& methods, bool physical,
+                std::ostream& md, std::ostream& csv, std::vector<viz::BarRow>& bars) {
+  md << "| family | levels | method | trials | reached % | safe success % | "
+     << (physical ? "physically safe % | " : "")
+     << "length m (safe successes) | sim time s | control ms |\n|---|---|---|---|---|---|"
+     << (physical ? "---|" : "") << "---|---|---|\n";
+  csv << "family,levels,method,trials,reached,reached_low,reached_high,safe,safe_low,safe_high,"
+         "physically_safe,length_m,length_low,length_high,sim_time_s,time_low,time_high,"
+         "control_ms\n";
+  for (const auto& [family, by_levels] : groups)
+    for (const auto& [levels, by_method] : by_levels)
+      for (const std::string& m : methods) {
+        const auto it = by_method.find(m);
+        if (it == by_method.end()) continue;
+        const Stats s = statsOf(it->second, family + "|" + levels + "|" + m);
+        md << "| " << family << " | " << levels << " | " << m << " | " << s.n << " | "
+           << pct(s.reached) << " | " << pct(s.safe) << " | "
+           << (physical ? pct(s.physically_safe) + " | " : "") << mean(s.length, 2) << " | "
+           << mean(s.time, 1) << " | " << num(s.control_ms, 2) << " |\n";
+        csv << family << ',' << levels << ',' << m << ',' << s.n;
+        for (const Interval& i : {s.reached, s.safe})
+          csv << ',' << num(i.estimate, 4) << ',' << num(i.low, 4) << ',' << num(i.high, 4);
+        csv << ',' << num(s.physically_safe.estimate, 4);
+        for (const Interval& i : {s.length, s.time})
+          csv << ',' << num(i.estimate, 4) << ',' << num(i.low, 4) << ',' << num(i.high, 4);
+        csv << ',' << num(s.control_ms, 3) << '\n';
+        viz::BarRow bar;
+        bar.label = family + " " + m + (levels == "-" ? "" : " " + levels);
+        bar.value = 100 * s.safe.estimate;
+        bar.low = 100 * s.safe.low;
+        bar.high = 100 * s.safe.high;
+        bar.note = num(bar.value, 1) + " % of " + std::to_string(s.n);
+        bars.push_back(bar);
+      }
+}
+
+// Paired comparison of two methods on the trials they share (same scenario, task and seed).
+void writeComparison(const std::string& family, const std::string& levels, const std::string& a,
+                     const std::vector<const TrialRow*>& ra, const std::string& b,
+                     const std::vector<const TrialRow*>& rb, std::ostream& md, std::ostream& csv) {
+  std::map<std::string, const TrialRow*> by_key;
+  const auto key = [](const TrialRow* r) {
+    return r->scenario + "/" + std::to_string(r->task) + "/" + std::to_string(r->seed);
+  };
+  for (const TrialRow* r : rb) by_key[key(r)] = r;
+  int pairs = 0, safe_a = 0, safe_b = 0, only_a = 0, only_b = 0;
+  std::vector<double> d_length, d_time;
+  for (const TrialRow* x : ra) {
+    const auto it = by_key.find(key(x));
+    if (it == by_key.end()) continue;
+    const TrialRow* y = it->second;
+    ++pairs;
+    const bool sa = x->reached && x->safe, sb = y->reached && y->safe;
+    safe_a += sa, safe_b += sb, only_a += sa && !sb, only_b += sb && !sa;
+    if (sa && sb) {
+      d_length.push_back(x->path_length_m - y->path_length_m);
+      d_time.push_back(x->sim_time_s - y->sim_time_s);
+    }
+  }
+  if (pairs == 0) return;
+  const double p = mcnemarExactP(only_a, only_b);
+  const std::string seed = family + "|" + levels + "|" + a + "|" + b;
+  const Interval dl = bootstrapMeanInterval(d_length, hashText(seed + "/length"));
+  const Interval dt = bootstrapMeanInterval(d_time, hashText(seed + "/time"));
+  std::string verdict =
+      p < 0.05 ? (only_a > only_b ? a : b) + " safer" : "no safe-success difference";
+  if (dl.n >= 2 && (dl.high < 0 || dl.low > 0))
+    verdict += std::string("; ") + (dl.high < 0 ? a : b) + " shorter";
+  md << "| " << family << " | " << levels << " | " << a << " vs " << b << " | " << pairs << " | "
+     << safe_a << " / " << safe_b << " | " << only_a << " / " << only_b << " | " << num(p, 4)
+     << " | " << mean(dl, 3) << " | " << mean(dt, 2) << " | " << verdict << " |\n";
+  csv << family << ',' << levels << ',' << a << ',' << b << ',' << pairs << ',' << safe_a << ','
+      << safe_b << ',' << only_a << ',' << only_b << ',' << num(p, 6) << ',' << num(dl.estimate, 4)
+      << ',' << num(dl.low, 4) << ',' << num(dl.high, 4) << ',' << num(dt.estimate, 4) << ','
+      << num(dt.low, 4) << ',' << num(dt.high, 4) << '\n';
+}
+
+void writeComparisons(const Groups& groups, const std::vector<std::string>& methods,
+                      std::ostream& md, std::ostream& csv) {
+  md << "| family | levels | A vs B | pairs | safe A / B | only A / only B | McNemar p | "
+        "length A - B m | sim time A - B s | verdict (5 %) |\n|---|---|---|---|---|---|---|---|"
+        "---|---|\n";
+  csv << "family,levels,a,b,pairs,safe_a,safe_b,only_a,only_b,mcnemar_p,length_diff_m,"
+         "length_diff_low,length_diff_high,time_diff_s,time_diff_low,time_diff_high\n";
+  for (const auto& [family, by_levels] : groups)
+    for (const auto& [levels, by_method] : by_levels)
+      for (std::size_t i = 0; i < methods.size(); ++i)
+        for (std::size_t j = i + 1; j < methods.size(); ++j) {
+          const auto a = by_method.find(methods[i]), b = by_method.find(methods[j]);
+          if (a != by_method.end() && b != by_method.end())
+            writeComparison(family, levels, a->first, a->second, b->first, b->second, md, csv);
+        }
+}
+
+// Marginal rates per level of each factor (the method and every factor with few levels).
+void writeEffects(const std::vector<TrialRow>& rows, std::ostream& md) {
+  std::vector<std::string> factors{"method"};
+  std::map<std::string, std::map<std::string, std::vector<const TrialRow*>>> by;
+  for (const TrialRow& r : rows) {
+    by["method"][r.method].push_back(&r);
+    for (const auto& [k, v] : r.levels) {
+      if (!by.count(k)) factors.push_back(k);
+      by[k][v].push_back(&r);
+    }
+  }
+  md << "| factor | level | trials | reached % | safe success % | length m (safe successes) |\n"
+        "|---|---|---|---|---|---|\n";
+  std::vector<std::string> skipped;
+  for (const std::string& f : factors) {
+    if (by[f].size() > kMaxEffectLevels) {
+      skipped.push_back(f);
+      continue;
+    }
+    for (const auto& [level, list] : by[f]) {
+      const Stats s = statsOf(list, "effect|" + f + "|" + level);
+      md << "| " << f << " | " << level << " | " << s.n << " | " << pct(s.reached) << " | "
+         << pct(s.safe) << " | " << mean(s.length, 2) << " |\n";
+    }
+  }
+  if (!skipped.empty()) {
+    md << "\nNot tabulated (more than " << kMaxEffectLevels << " levels; see trials.csv):";
+    for (const std::string& f : skipped) md << " `" << f << "`";
+    md << "\n";
+  }
+}
+
+void writeTrialsCsv(const std::vector<TrialRow>& rows, const std::string& path) {
+  std::vector<std::string> keys;
+  for (const TrialRow& r : rows)
+    for (const auto& kv : r.levels)
+      if (std::find(keys.begin(), keys.end(), kv.first) == keys.end()) keys.push_back(kv.first);
+  std::ostringstream o;
+  o << "trial_index,trial_id,scenario,family,task,seed,method";
+  for (const std::string& k : keys) o << ',' << k;
+  o << ",status,reached,safe,physically_safe,steps,sim_time_s,path_length_m,final_distance_m,"
+       "first_fault,events,control_mean_ms,wall_time_s\n";
+  o << std::setprecision(10);
+  for (const TrialRow& r : rows) {
+    o << r.trial_index << ',' << r.trial_id << ',' << r.scenario << ',' << r.family << ',' << r.task
+      << ',' << r.seed << ',' << r.method;
+    for (const std::string& k : keys) {
+      std::string v = "-";
+      for (const auto& kv : r.levels)
+        if (kv.first == k) v = kv.second;
+      o << ',' << v;
+    }
+    o << ',' << r.status << ',' << r.reached << ',' << r.safe << ','
+      << (r.physically_safe < 0 ? "-" : std::to_string(r.physically_safe)) << ',' << r.steps << ','
+      << r.sim_time_s << ',' << r.path_length_m << ',' << r.final_distance_m << ','
+      << (r.first_fault.empty() ? "-" : r.first_fault) << ',' << (r.events.empty() ? "-" : r.events)
+      << ',' << r.control_mean_ms << ',' << r.wall_time_s << '\n';
+  }
+  writeFileAtomically(path, o.str());
+}
+
+}  // namespace
+}  // namespace study
+
+std::string reportStudy(const std::string& db_file, const std::string& dir_in, const RunInfo& info,
+                        std::ostream& progress) {
+  using namespace study;
+  TERRANAV_REQUIRE(fs::is_regular_file(db_file), "study report", "DB", "no such database", db_file);
+  const StudyDb db(db_file);
+  const std::vector<TrialRow> rows = db.rows();
+  TERRANAV_REQUIRE(!rows.empty(), db_file, "trials", "the database holds no trial", "0");
+  const std::string dir = dir_in.empty() ? fs::path(db_file).parent_path().string() : dir_in;
+  fs::create_directories(dir.empty() ? "." : dir);
+  const std::string base = dir.empty() ? "" : dir + "/";
+  const std::map<std::string, std::string> meta = db.allMeta();
+  const auto metaOr = [&](const char* k) {
+    const auto it = meta.find(k);
+    return it == meta.end() ? std::string("-") : it->second;
+  };
+  std::set<std::string> families;
+  bool physical = false;
+  for (const TrialRow& r : rows) families.insert(r.family), physical |= r.physically_safe >= 0;
+  const std::vector<std::string> methods = methodOrder(rows);
+  const Groups groups = groupRows(rows, families.size() > 1);
+
+  std::ostringstream md, cells, comparisons;
+  md << "# Study " << metaOr("study") << "\n\n"
+     << metaOr("description") << "\n\n"
+     << "- study file: `" << metaOr("spec_file") << "` (content " << metaOr("spec_hash") << ")\n"
+     << "- trials in the database: " << rows.size() << " of " << metaOr("trial_count") << "\n"
+     << "- trials run by: `" << metaOr("command") << "` at " << metaOr("build_id") << " on "
+     << metaOr("machine") << " (" << metaOr("build_flags") << ")\n"
+     << "- report: `" << info.command << "` at " << info.git_revision << "\n\n"
+     << "A success is safe when every executed pose passes the robot's validity predicate (its "
+        "slope and roughness limits and the Sock traversability, as in Table 1). Rates carry "
+        "95 % Wilson intervals, means 95 % percentile-bootstrap intervals (2000 resamples, "
+        "seeded). Comparisons pair the methods' trials on the same scenario, task and seed (the "
+        "same MPPI noise): McNemar's exact test on safe success, a paired bootstrap of the "
+        "differences in length and time over the pairs both finished safely.\n\n"
+     << "## Cells\n\n";
+  std::vector<viz::BarRow> bars;
+  writeCells(groups, methods, physical, md, cells, bars);
+  md << "\n![Safe success per cell with 95 % intervals](safe_success.png)\n";
+  if (methods.size() > 1) {
+    md << "\n## Paired comparisons of the methods\n\n";
+    writeComparisons(groups, methods, md, comparisons);
+  }
+  md << "\n## Effects per factor (all families pooled)\n\n";
+  writeEffects(rows, md);
+  writeFileAtomically(base + "cells.csv", cells.str());
+  if (methods.size() > 1) writeFileAtomically(base + "comparisons.csv", comparisons.str());
+  writeTrialsCsv(rows, base + "trials.csv");
+  viz::BarChartSpec chart;
+  chart.title = "Study " + metaOr("study") + ": safe success (95 % Wilson)";
+  chart.value_label = "safe success (%)";
+  chart.rows = bars;
+  chart.axis_max = 100.0;
+  viz::writeBarChartPng(chart, base + "safe_success.png");
+  const std::string report = base + "report.md";
+  writeFileAtomically(report, md.str());
+  progress << "study report: wrote " << report << ", cells.csv, "
+           << (methods.size() > 1 ? "comparisons.csv, " : "") << "trials.csv, safe_success.png\n";
+  return report;
+}
+
+}  // namespace terranav

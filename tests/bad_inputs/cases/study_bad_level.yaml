@@ -1,0 +1,4 @@
+name: bad
+scenarios: [scenarios/pits.yaml]
+methods: {SR+: terranav_sr}
+factors: {reference: [line, curvy]}
