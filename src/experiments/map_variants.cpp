@@ -16,6 +16,7 @@
 #include "terranav/core/atomic_file.hpp"
 #include "terranav/core/error.hpp"
 #include "terranav/core/random.hpp"
+#include "terranav/core/text_hash.hpp"
 #include "terranav/core/text_io.hpp"
 #include "terranav/experiments/result_store.hpp"
 #include "terranav/planners/global/global_planner.hpp"
@@ -149,7 +150,7 @@ struct Job {
 table1::TaskRecord runJob(const Job& job, std::uint64_t seed) {
   const Pair& p = *job.pair;
   MppiParams params = p.setup.mppi;
-  params.seed = deriveSeed(seed, std::hash<std::string>{}(job.key) & 0xffffffffu);
+  params.seed = deriveSeed(seed, hashText(job.key));  // the project hash: fixed by its definition
   MppiController controller(*p.cost, params);
   const auto plant =
       makePlant(PlantKind::kKinematic, {}, params.limits, job.task->start, FollowOptions{}.dt);

@@ -13,6 +13,8 @@
 #include <sstream>
 #include <thread>
 
+#include <unistd.h>
+
 #include "study_db.hpp"
 #include "study_spec.hpp"
 #include "table1_records.hpp"
@@ -358,7 +360,10 @@ void listStudy(const StudyOptions& o, std::ostream& out) {
   using namespace study;
   o.validate();
   const Spec spec = loadSpec(o.spec_file);
-  const std::string generated = fs::temp_directory_path() / ("terranav_study_" + spec.name);
+  // Generated worlds of a listing go to a private scratch folder.
+  const std::string generated =
+      fs::temp_directory_path() /
+      ("terranav_study_" + spec.name + "_" + std::to_string(static_cast<long>(::getpid())));
   const std::vector<StudyScenario> scenarios =
       loadScenarios(spec, o.source_dir, o.authors_data_dir, generated);
   const std::vector<Trial> trials = expandTrials(spec, scenarios);
