@@ -1,5 +1,6 @@
 // Speed of the terrain analysis layers (DESIGN section 7): the full analysis on 200x200 and
-// 1024x1024 rough maps at 5 cm cells (footprint radius 0.3 m), each layer alone, and the
+// 1024x1024 rough maps at 5 cm cells (footprint radius 0.3 m), each layer alone (the optional
+// neighbour step and height deviation layers too, and the full analysis with them), and the
 // prefix-sum plane fit against the per-cell reference fit over all cells of the same 200x200 map,
 // measured side by side in this run; the ratio is printed at the end.
 
@@ -148,6 +149,41 @@ void BM_StepHeightLayer(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_StepHeightLayer)->Arg(200)->Arg(1024)->Unit(benchmark::kMillisecond);
+
+// The optional layers (computed only when a cost term reads them), one layer function each.
+using LayerFunction = void (*)(const ElevationMap&, const TerrainAnalysisParams&, Eigen::MatrixXf&);
+void BM_OptionalLayer(benchmark::State& state, LayerFunction compute) {
+  const ElevationMap map = benchmarkMap(static_cast<int>(state.range(0)));
+  const TerrainAnalysisParams params = benchmarkParams();
+  Eigen::MatrixXf layer;
+  for (auto _ : state) {
+    compute(map, params, layer);
+    benchmark::DoNotOptimize(layer.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK_CAPTURE(BM_OptionalLayer, neighbour_step, &computeNeighbourStepLayer)
+    ->Arg(200)
+    ->Arg(1024)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_OptionalLayer, height_std, &computeHeightStdLayer)
+    ->Arg(200)
+    ->Arg(1024)
+    ->Unit(benchmark::kMillisecond);
+
+// The full analysis in place with both optional layers requested.
+void BM_AnalyzeTerrainInPlaceAllLayers(benchmark::State& state) {
+  const ElevationMap map = benchmarkMap(static_cast<int>(state.range(0)));
+  TerrainAnalysisParams params = benchmarkParams();
+  params.neighbour_step_layer = params.height_std_layer = true;
+  TerrainLayers layers;
+  for (auto _ : state) {
+    analyzeTerrain(map, params, layers);
+    benchmark::DoNotOptimize(layers.max_neighbour_step_m.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_AnalyzeTerrainInPlaceAllLayers)->Arg(200)->Arg(1024)->Unit(benchmark::kMillisecond);
 
 // Minimum over a few repetitions of one call's CPU time (s) of this process (the kernels are
 // single-threaded), so other load on a shared machine does not skew the printed ratio.

@@ -12,9 +12,6 @@ namespace terranav {
 using namespace analysis_detail;
 namespace {
 
-constexpr float kLowest = -std::numeric_limits<float>::infinity();
-constexpr float kHighest = std::numeric_limits<float>::infinity();
-
 // Above this many floats of row ring, step height uses per-row van Herk / Gil-Werman windows.
 constexpr double kStepRingMaxFloats = 1 << 20;
 

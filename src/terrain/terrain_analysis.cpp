@@ -8,8 +8,9 @@
 #include "terranav/core/error.hpp"
 
 // The analysis' parameters and the orchestration of its layers; each algorithm has its file:
-// plane_fit.cpp, sock_traversability.cpp, distance_transform.cpp, step_height.cpp, and the
-// per-cell reference versions in terrain_reference.cpp.
+// plane_fit.cpp, sock_traversability.cpp, distance_transform.cpp, step_height.cpp, the optional
+// neighbour step and height deviation layers in disk_max_filters.cpp, and the per-cell reference
+// versions in terrain_reference.cpp.
 
 namespace terranav {
 
@@ -57,6 +58,16 @@ void analyzeTerrain(const ElevationMap& map, const TerrainAnalysisParams& params
   computeSockLayers(map, params, layers.sock_score, layers.traversability, layers.traversable);
   distanceToBlocked(layers.traversable, map.resolution(), layers.distance_to_untraversable_m);
   computeStepHeightLayer(map, params, layers.step_height_m);
+  // Optional layers: computed on request, else emptied (a reused TerrainLayers must not keep
+  // the layer of an earlier map).
+  if (params.neighbour_step_layer)
+    computeNeighbourStepLayer(map, params, layers.max_neighbour_step_m);
+  else
+    layers.max_neighbour_step_m.resize(0, 0);
+  if (params.height_std_layer)
+    computeHeightStdLayer(map, params, layers.max_height_std_m);
+  else
+    layers.max_height_std_m.resize(0, 0);
 }
 
 TerrainLayers analyzeTerrain(const ElevationMap& map, const TerrainAnalysisParams& params) {

@@ -11,6 +11,7 @@ namespace terranav {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace
 
@@ -59,6 +60,52 @@ PlaneFit referencePlaneFit(const ElevationMap& map, const Eigen::Vector2d& cente
   fit.roughness_m = std::sqrt(sum / static_cast<double>(points.size()));
   fit.valid = true;
   return fit;
+}
+
+double referenceNeighbourStep(const ElevationMap& map, const Eigen::Vector2d& center,
+                              double radius_m) {
+  const std::vector<CellIndex> cells = diskCells(map.geometry(), center, radius_m);
+  if (cells.empty()) return kNaN;
+  // Membership of the disk over its bounding box.
+  int x0 = cells[0].ix, x1 = x0, y0 = cells[0].iy, y1 = y0;
+  for (const CellIndex& c : cells) {
+    x0 = std::min(x0, c.ix);
+    x1 = std::max(x1, c.ix);
+    y0 = std::min(y0, c.iy);
+    y1 = std::max(y1, c.iy);
+  }
+  const int w = x1 - x0 + 1;
+  std::vector<char> inside(static_cast<std::size_t>(w) * (y1 - y0 + 1), 0);
+  for (const CellIndex& c : cells)
+    inside[(c.ix - x0) + static_cast<std::size_t>(c.iy - y0) * w] = 1;
+  const auto in = [&](int ix, int iy) {
+    return ix >= x0 && ix <= x1 && iy >= y0 && iy <= y1 &&
+           inside[(ix - x0) + static_cast<std::size_t>(iy - y0) * w] != 0;
+  };
+  double best = kNaN;
+  for (const CellIndex& c : cells)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int nx = c.ix + dx, ny = c.iy + dy;
+        if ((dx == 0 && dy == 0) || !in(nx, ny)) continue;
+        if (!map.isKnown(c.ix, c.iy) || !map.isKnown(nx, ny)) continue;
+        const double step = std::fabs(static_cast<double>(map.at(c.ix, c.iy)) - map.at(nx, ny));
+        if (std::isnan(best) || step > best) best = step;
+      }
+  return best;
+}
+
+double referenceMaxHeightStd(const ElevationMap& map, const Eigen::Vector2d& center,
+                             double radius_m) {
+  double best = kNaN;
+  for (const CellIndex& c : diskCells(map.geometry(), center, radius_m)) {
+    if (!map.isKnown(c.ix, c.iy)) continue;
+    const float var = map.variance()(c.ix, c.iy);
+    // A known cell without a valid variance (NaN or negative) counts as +inf.
+    const double sd = var >= 0.0f ? std::sqrt(static_cast<double>(var)) : kInf;
+    if (std::isnan(best) || sd > best) best = sd;
+  }
+  return best;
 }
 
 double referenceDistanceToBlocked(const MaskLayer& free_mask, const GridGeometry& geometry,

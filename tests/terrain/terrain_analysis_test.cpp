@@ -10,28 +10,12 @@
 
 #include "terranav/core/error.hpp"
 #include "terranav/core/random.hpp"
+#include "test_support.hpp"
 
 namespace terranav {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-// Map whose cell (ix, iy) holds f(x, y) at the cell centre.
-ElevationMap makeMap(int nx, int ny, double res, const Eigen::Vector2d& origin,
-                     const std::function<double(double, double)>& f) {
-  GridGeometry g;
-  g.origin = origin;
-  g.resolution = res;
-  g.size_x = nx;
-  g.size_y = ny;
-  ElevationMap map(g);
-  for (int iy = 0; iy < ny; ++iy)
-    for (int ix = 0; ix < nx; ++ix) {
-      const Eigen::Vector2d p = g.cellCenter({ix, iy});
-      map.at(ix, iy) = static_cast<float>(f(p.x(), p.y()));
-    }
-  return map;
-}
 
 // Smooth hills plus uniform noise, every cell known.
 ElevationMap roughMap(int nx, int ny, double res, std::uint64_t seed) {

@@ -1,10 +1,12 @@
 #pragma once
 // Shared by the terrain tests: a fixture with a fresh folder per test (removed afterwards),
-// the authors' data folder from the environment, and an InputError expectation.
+// the authors' data folder from the environment, an InputError expectation, and maps of
+// analytic functions.
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <initializer_list>
 #include <string>
 
@@ -12,6 +14,7 @@
 #include <unistd.h>
 
 #include "terranav/core/error.hpp"
+#include "terranav/terrain/elevation_map.hpp"
 
 namespace terranav {
 
@@ -83,6 +86,23 @@ void expectInputError(F&& f, std::initializer_list<std::string> fragments) {
     for (const auto& fragment : fragments)
       EXPECT_NE(what.find(fragment), std::string::npos) << "'" << fragment << "' not in: " << what;
   }
+}
+
+/// Map of nx x ny cells of `res` from `origin` whose cell (ix, iy) holds f(x, y) at its centre.
+inline ElevationMap makeMap(int nx, int ny, double res, const Eigen::Vector2d& origin,
+                            const std::function<double(double, double)>& f) {
+  GridGeometry g;
+  g.origin = origin;
+  g.resolution = res;
+  g.size_x = nx;
+  g.size_y = ny;
+  ElevationMap map(g);
+  for (int iy = 0; iy < ny; ++iy)
+    for (int ix = 0; ix < nx; ++ix) {
+      const Eigen::Vector2d p = g.cellCenter({ix, iy});
+      map.at(ix, iy) = static_cast<float>(f(p.x(), p.y()));
+    }
+  return map;
 }
 
 }  // namespace terranav

@@ -6,7 +6,10 @@
 //  - Sock traversability (paper, Path Planning): S_h, S_v, S = alpha S_h + (1 - alpha) S_v,
 //    p = exp(-lambda S), traversable iff p > 0.5;
 //  - exact Euclidean distance from every cell centre to the nearest untraversable cell centre;
-//  - step height: max minus min elevation over the same disk.
+//  - step height: max minus min elevation over the same disk;
+//  - on request (the cost terms that read them): the largest height difference between two
+//    8-connected neighbouring known cells inside the disk, and the largest height standard
+//    deviation (sqrt of the map's variance) over the disk's known cells.
 // Unknown cells (NaN): see TerrainAnalysisParams::unknown_is_traversable and each layer's comment.
 
 #include <cstdint>
@@ -26,6 +29,11 @@ struct TerrainAnalysisParams {
   double sock_lambda = 5.0;             ///< Sock's lambda (1/unit of S)
   double sock_alpha = 0.5;              ///< weight of S_h (x direction); 0.5 is the paper's mean
   bool unknown_is_traversable = false;  ///< treat unknown cells as traversable (never by default)
+  /// Also compute max_neighbour_step_m (off by default: TerrainSetup::resolved() sets it when
+  /// an active cost term reads the layer).
+  bool neighbour_step_layer = false;
+  /// Also compute max_height_std_m (off by default, set like neighbour_step_layer).
+  bool height_std_layer = false;
 
   void validate(const char* source = "terrain analysis") const;
   /// Delta in whole cells for a given resolution (at least 1).
@@ -48,9 +56,16 @@ struct TerrainLayers {
   MaskLayer traversable;           ///< 1 iff p > 0.5; unknown -> unknown_is_traversable
   Eigen::MatrixXf distance_to_untraversable_m;  ///< +inf if no untraversable cell exists
   Eigen::MatrixXf step_height_m;  ///< max - min over the disk's known cells; NaN if none known
+  /// Largest |z_a - z_b| over 8-connected neighbours a, b, both known and both in the disk; NaN
+  /// if the disk holds no such pair. Empty (0 x 0) unless params.neighbour_step_layer.
+  Eigen::MatrixXf max_neighbour_step_m;
+  /// Largest sqrt(variance) over the disk's known cells; NaN if none known. Empty (0 x 0)
+  /// unless params.height_std_layer.
+  Eigen::MatrixXf max_height_std_m;
 };
 
-/// Full analysis of a map (plane fit, Sock traversability, distance transform, step height).
+/// Full analysis of a map (plane fit, Sock traversability, distance transform, step height, and
+/// the requested optional layers).
 TerrainLayers analyzeTerrain(const ElevationMap& map, const TerrainAnalysisParams& params);
 /// The same into existing layers, reusing their storage when the map size is unchanged.
 void analyzeTerrain(const ElevationMap& map, const TerrainAnalysisParams& params,
@@ -72,6 +87,18 @@ void computeSockLayers(const ElevationMap& map, const TerrainAnalysisParams& par
 void computeStepHeightLayer(const ElevationMap& map, const TerrainAnalysisParams& params,
                             Eigen::MatrixXf& step_height_m);
 
+/// Neighbour step layer: per cell, the largest absolute height difference between two
+/// 8-connected neighbouring known cells that both lie in the disk of radius
+/// params.footprint_radius_m around it (NaN where the disk holds no such pair). Per-direction
+/// pair layers followed by one row-interval max filter (O(r) per cell, O(nx log r) memory).
+void computeNeighbourStepLayer(const ElevationMap& map, const TerrainAnalysisParams& params,
+                               Eigen::MatrixXf& max_step_m);
+
+/// Height standard deviation layer: per cell the largest sqrt(variance) of the known cells in
+/// the disk of radius params.footprint_radius_m (NaN where the disk holds no known cell).
+void computeHeightStdLayer(const ElevationMap& map, const TerrainAnalysisParams& params,
+                           Eigen::MatrixXf& max_std_m);
+
 /// Exact Euclidean distance (m) from each cell centre to the nearest cell with mask == 0
 /// (linear-time separable transform, Felzenszwalb and Huttenlocher). +inf if there is none.
 Eigen::MatrixXf distanceToBlocked(const MaskLayer& free_mask, double resolution);
@@ -91,6 +118,16 @@ struct PlaneFit {
 /// `center` (kept for tests and speed comparisons).
 PlaneFit referencePlaneFit(const ElevationMap& map, const Eigen::Vector2d& center, double radius_m,
                            bool allow_unknown = false);
+
+/// Literal neighbour step: the largest |z_a - z_b| over every pair of 8-connected neighbouring
+/// known cells whose centres both lie within radius_m of `center`; NaN if there is none.
+double referenceNeighbourStep(const ElevationMap& map, const Eigen::Vector2d& center,
+                              double radius_m);
+
+/// Literal largest sqrt(variance) over the known cells whose centres lie within radius_m of
+/// `center`; NaN if there is none.
+double referenceMaxHeightStd(const ElevationMap& map, const Eigen::Vector2d& center,
+                             double radius_m);
 
 /// Literal nearest-untraversable search: distance (m) from `center` to the nearest cell centre
 /// with traversable == 0, scanning outward ring by ring. +inf if none.
