@@ -14,6 +14,22 @@ constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
 
 }  // namespace
 
+TermContext termContext(const CostParams& p) {
+  return {p.footprint_radius_m, p.slope_crit_rad,    p.roughness_crit_m,
+          p.half_track_m,       p.half_wheel_base_m, p.com_height_m};
+}
+
+unsigned terrainNeeds(const CostParams& params) {
+  const TermContext context = termContext(params);
+  unsigned needs = kNeedsNothing;
+  for (const TermSettings& t : params.terms)
+    if (params.isActive(t)) {
+      const std::unique_ptr<CostTermModel> model = t.spec->make(t, context);
+      if (model->isTerrain()) needs |= model->needs();
+    }
+  return needs;
+}
+
 TerrainCostModel::TerrainCostModel(const ElevationMap& map, const TerrainLayers& layers,
                                    const CostParams& params)
     : map_(map), layers_(layers), params_(params) {
@@ -26,8 +42,7 @@ TerrainCostModel::TerrainCostModel(const ElevationMap& map, const TerrainLayers&
                        matches(layers.distance_to_untraversable_m),
                    "terrain cost model", "layers", "analysis layers do not match the map size",
                    toText(layers.slope_rad.rows()) + "x" + toText(layers.slope_rad.cols()));
-  const TermContext context{params_.footprint_radius_m, params_.slope_crit_rad,
-                            params_.roughness_crit_m};
+  const TermContext context = termContext(params_);
   for (const TermSettings& t : params_.terms) {
     if (!params_.isActive(t)) continue;
     ActiveTerm a{&t, t.spec->make(t, context)};
@@ -43,6 +58,10 @@ TerrainCostModel::TerrainCostModel(const ElevationMap& map, const TerrainLayers&
   }
   if (params_.method == TerrainMethod::kSlopeRoughness && params_.require_clearance)
     needs_ |= kNeedsClearance;
+  requireOptionalLayer(kNeedsNeighbourStep, layers.max_neighbour_step_m, "max_neighbour_step_m",
+                       "neighbour_step_layer");
+  requireOptionalLayer(kNeedsHeightStd, layers.max_height_std_m, "max_height_std_m",
+                       "height_std_layer");
   stride_ = static_cast<int>(terrain_terms_.size()) + 1;
   origin_x_ = static_cast<float>(g.origin.x());
   origin_y_ = static_cast<float>(g.origin.y());
@@ -55,6 +74,17 @@ TerrainCostModel::TerrainCostModel(const ElevationMap& map, const TerrainLayers&
 }
 
 TerrainCostModel::~TerrainCostModel() = default;
+
+void TerrainCostModel::requireOptionalLayer(unsigned need, const Eigen::MatrixXf& layer,
+                                            const char* name, const char* flag) const {
+  if (!(needs_ & need)) return;
+  const GridGeometry& g = map_.geometry();
+  TERRANAV_REQUIRE(layer.rows() == g.size_x && layer.cols() == g.size_y, "terrain cost model", name,
+                   std::string("an active term reads this analysis layer; analyse with "
+                               "TerrainAnalysisParams::") +
+                       flag + " (TerrainSetup::resolved() sets it)",
+                   toText(layer.rows()) + "x" + toText(layer.cols()));
+}
 
 void TerrainCostModel::buildTable() {
   const GridGeometry& g = map_.geometry();
@@ -82,12 +112,20 @@ int TerrainCostModel::termIndex(const std::string& name) const {
 
 TerrainInputs TerrainCostModel::inputsAt(int ix, int iy, double x, double y,
                                          TerrainEvaluation mode) const {
+  // The optional layers exist only when a term reads them.
   TerrainInputs in{layers_.slope_rad(ix, iy), layers_.roughness_m(ix, iy),
-                   layers_.distance_to_untraversable_m(ix, iy)};
+                   layers_.distance_to_untraversable_m(ix, iy),
+                   (needs_ & kNeedsNeighbourStep) ? layers_.max_neighbour_step_m(ix, iy) : kNaNf,
+                   (needs_ & kNeedsHeightStd) ? layers_.max_height_std_m(ix, iy) : kNaNf};
   if (mode == TerrainEvaluation::kPrecomputed) return in;
   // Reference mode: the paper's literal per-point formulas at the exact position, for the
   // inputs the active terms read.
   in.slope_rad = in.roughness_m = kNaNf;
+  const double r = params_.footprint_radius_m;
+  if (needs_ & kNeedsNeighbourStep)
+    in.neighbour_step_m = static_cast<float>(referenceNeighbourStep(map_, {x, y}, r));
+  if (needs_ & kNeedsHeightStd)
+    in.height_std_m = static_cast<float>(referenceMaxHeightStd(map_, {x, y}, r));
   if (needs_ & kNeedsPlaneFit) {
     const PlaneFit fit = referencePlaneFit(map_, {x, y}, params_.footprint_radius_m,
                                            layers_.params.unknown_is_traversable);
@@ -126,7 +164,7 @@ TerrainState TerrainCostModel::stateAt(double x, double y, TerrainEvaluation mod
   const std::optional<CellIndex> cell = map_.geometry().cellAt({x, y});
   if (!cell) {
     TerrainState off;
-    off.inputs = {kNaNf, kNaNf, 0.0f};
+    off.inputs = {kNaNf, kNaNf, 0.0f, kNaNf, kNaNf};
     off.collision = true;
     off.value_count = static_cast<int>(terrain_terms_.size());
     for (std::size_t j = 0; j < terrain_terms_.size(); ++j)

@@ -14,6 +14,13 @@ TerrainSetup TerrainSetup::resolved() const {
   s.costs.footprint_radius_m = robot.footprint_radius_m;
   s.costs.slope_crit_rad = robot.max_slope_rad;
   s.costs.roughness_crit_m = robot.max_roughness_m;
+  s.costs.half_track_m = 0.5 * robot.track_width_m;
+  s.costs.half_wheel_base_m = 0.5 * robot.wheel_base_m;
+  s.costs.com_height_m = robot.com_height_m;
+  // The optional analysis layers that the active terms read.
+  const unsigned needs = terrainNeeds(s.costs);
+  s.analysis.neighbour_step_layer |= (needs & kNeedsNeighbourStep) != 0;
+  s.analysis.height_std_layer |= (needs & kNeedsHeightStd) != 0;
   s.analysis.validate("terrain analysis");
   s.validity.validate("validity");
   return s;

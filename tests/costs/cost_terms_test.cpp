@@ -1,8 +1,10 @@
 // Cost terms: per-state and batch evaluation agree, aggregation modes, collisions, planner
-// segment costs, the reference evaluation mode and strict parameter reading.
+// segment costs, the reference evaluation mode, strict parameter reading and the YAML round
+// trip of the footprint terms' keys.
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -238,6 +240,49 @@ TEST(CostTerms, InvalidParametersAreRejectedWithTheKey) {
   p.term("slope_traversability").values[0] = 0.2;
   const Fixture f;
   EXPECT_THROW(TerrainCostModel(f.map, f.layers, p), InputError);
+}
+
+TEST(CostTerms, FootprintTermKeysRoundTripThroughYaml) {
+  const CostParams p = readCostParams(
+      ConfigNode::parse("step: {enabled: true, cost_weight: 200, critical_m: 0.03}\n"
+                        "stability: {enabled: true, cost_power: 2, min_margin_rad: 0.1}\n"
+                        "variance: {cost_weight: 50, critical_m: 0.05}\n",
+                        "footprint.yaml"));
+  EXPECT_TRUE(p.term("step").enabled);
+  EXPECT_DOUBLE_EQ(p.term("step").param("critical_m"), 0.03);
+  EXPECT_DOUBLE_EQ(p.term("stability").power, 2.0);
+  EXPECT_DOUBLE_EQ(p.term("stability").param("min_margin_rad"), 0.1);
+  EXPECT_FALSE(p.term("variance").enabled);  // the default
+  EXPECT_DOUBLE_EQ(p.term("variance").param("critical_m"), 0.05);
+  std::ostringstream yaml;
+  writeCostParams(p, yaml, "");
+  for (const char* line :
+       {"step: {enabled: true, cost_weight: 200, cost_power: 1, critical_m: 0.03}",
+        "stability: {enabled: true, cost_weight: 10, cost_power: 2, min_margin_rad: 0.1}",
+        "variance: {enabled: false, cost_weight: 50, cost_power: 1, critical_m: 0.05}"})
+    EXPECT_NE(yaml.str().find(line), std::string::npos) << line << " not in\n" << yaml.str();
+  const CostParams back = readCostParams(ConfigNode::parse(yaml.str(), "written.yaml"));
+  for (const char* name : {"step", "stability", "variance"}) {
+    EXPECT_EQ(back.term(name).enabled, p.term(name).enabled) << name;
+    EXPECT_EQ(back.term(name).weight, p.term(name).weight) << name;
+    EXPECT_EQ(back.term(name).power, p.term(name).power) << name;
+    EXPECT_EQ(back.term(name).values, p.term(name).values) << name;
+  }
+  // A negative critical value is refused with the file, the key and the value.
+  for (const char* text : {"step: {critical_m: -0.01}\n", "variance: {critical_m: -0.01}\n",
+                           "stability: {min_margin_rad: -0.01}\n"}) {
+    try {
+      readCostParams(ConfigNode::parse(text, "bad.yaml"));
+      FAIL() << "accepted " << text;
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("bad.yaml"), std::string::npos) << m;
+      EXPECT_NE(m.find("-0.01"), std::string::npos) << m;
+      EXPECT_TRUE(m.find("critical_m") != std::string::npos ||
+                  m.find("min_margin_rad") != std::string::npos)
+          << m;
+    }
+  }
 }
 
 }  // namespace

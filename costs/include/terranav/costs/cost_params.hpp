@@ -74,11 +74,15 @@ struct CostParams {
   /// edge at the rim of the disk away).
   bool require_clearance = false;
 
-  /// Robot values (RobotParams: footprint_radius_m, max_slope_rad, max_roughness_m); set from
-  /// the robot by the terrain setup, never read from a cost file.
+  /// Robot values (RobotParams: footprint_radius_m, max_slope_rad, max_roughness_m, half of
+  /// track_width_m and wheel_base_m, com_height_m); set from the robot by the terrain setup,
+  /// never read from a cost file.
   double footprint_radius_m = 0.3;
   double slope_crit_rad = 0.2;
   double roughness_crit_m = 0.01;
+  double half_track_m = 0.10;
+  double half_wheel_base_m = 0.055;
+  double com_height_m = 0.06;
 
   /// One entry per registered term, in registry order.
   std::vector<TermSettings> terms;

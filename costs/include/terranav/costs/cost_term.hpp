@@ -47,17 +47,34 @@ struct TerrainInputs {
   float slope_rad = 0.0f;    ///< footprint plane-fit slope (NaN if unknown)
   float roughness_m = 0.0f;  ///< footprint plane-fit RMS residual (NaN if unknown)
   float clearance_m = 0.0f;  ///< distance to the nearest untraversable cell centre
+  /// Largest height difference of two neighbouring known cells in the footprint (NaN if there
+  /// is no such pair)
+  float neighbour_step_m = 0.0f;
+  float height_std_m = 0.0f;  ///< largest sqrt(variance) over the footprint (NaN if none known)
 };
 
-/// Which terrain inputs a term reads (the reference mode computes only these).
-enum TerrainNeed : unsigned { kNeedsNothing = 0, kNeedsPlaneFit = 1, kNeedsClearance = 2 };
+/// Which terrain inputs a term reads (the reference mode computes only these; the optional
+/// analysis layers are computed only when a term needs them).
+enum TerrainNeed : unsigned {
+  kNeedsNothing = 0,
+  kNeedsPlaneFit = 1,
+  kNeedsClearance = 2,
+  kNeedsNeighbourStep = 4,
+  kNeedsHeightStd = 8,
+};
 
 /// Robot values every term may use (from RobotParams, through CostParams).
 struct TermContext {
   double footprint_radius_m = 0.3;
   double slope_crit_rad = 0.2;
   double roughness_crit_m = 0.01;
+  double half_track_m = 0.10;        ///< half the wheel track (support rectangle, across)
+  double half_wheel_base_m = 0.055;  ///< half the wheel base (support rectangle, along)
+  double com_height_m = 0.06;        ///< centre of mass above the support plane
 };
+
+/// The context of the terms from a CostParams' robot values.
+TermContext termContext(const CostParams& params);
 
 /// The evaluator of one enabled term (immutable; built by the term's factory).
 class CostTermModel {

@@ -28,7 +28,7 @@ constexpr int kMaxTerrainTerms = 8;
 
 /// Terrain values at one state and what the active terms make of them.
 struct TerrainState {
-  TerrainInputs inputs;    ///< slope, roughness, clearance (NaN if unknown or not needed)
+  TerrainInputs inputs;    ///< terrain inputs (NaN if unknown or not needed)
   bool collision = false;  ///< collision under the active terms (or unknown / off map)
   bool known = false;      ///< on the map with a known cell
   int value_count = 0;     ///< number of active terrain terms
@@ -46,6 +46,10 @@ struct ActiveTerm {
   const TermSettings* settings = nullptr;  ///< points into the model's own CostParams
   std::unique_ptr<CostTermModel> model;
 };
+
+/// The TerrainNeed bits of the active terrain terms of `params` (builds their evaluators; throws
+/// InputError like the cost model for impossible values).
+unsigned terrainNeeds(const CostParams& params);
 
 /// Immutable terrain cost model over a map and its analysis layers (thread-safe const use).
 class TerrainCostModel {
@@ -101,6 +105,9 @@ class TerrainCostModel {
  private:
   TerrainInputs inputsAt(int ix, int iy, double x, double y, TerrainEvaluation mode) const;
   TerrainState evaluate(const TerrainInputs& inputs, bool known) const;
+  /// Throws InputError when an active term needs an optional layer the analysis did not make.
+  void requireOptionalLayer(unsigned need, const Eigen::MatrixXf& layer, const char* name,
+                            const char* flag) const;
   void buildTable();
 
   const ElevationMap& map_;

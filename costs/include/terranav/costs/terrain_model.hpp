@@ -18,9 +18,9 @@ namespace terranav {
 
 class TerrainCostModel;
 
-/// Everything that defines a terrain model. The robot's values win: build() copies its
-/// footprint radius into the analysis and its radius and slope/roughness limits into the
-/// costs, so the parts cannot disagree.
+/// Everything that defines a terrain model. The robot's values win: resolved() copies its
+/// footprint radius into the analysis and its radius, slope/roughness limits and support
+/// geometry into the costs, so the parts cannot disagree.
 struct TerrainSetup {
   RobotParams robot;                     ///< after any preset overrides
   std::vector<RobotOverride> overrides;  ///< robot values a preset replaced (provenance)
@@ -28,7 +28,8 @@ struct TerrainSetup {
   ValidityParams validity;
   CostParams costs;
 
-  /// The setup with the robot's values copied into analysis and costs, validated.
+  /// The setup with the robot's values copied into analysis and costs and the optional analysis
+  /// layers the active cost terms read requested, validated.
   TerrainSetup resolved() const;
   /// One line for provenance: robot, its file and the overrides.
   std::string describeRobot() const;
