@@ -1,6 +1,7 @@
 // Controller presets: the authors' sets load as translated, the robot owns footprint and
 // limits, a preset tuned for another robot is an error naming both files unless it overrides
-// the value by name, and the resolved text reads back.
+// the value by name, the resolved text reads back, and the step preset differs from
+// terranav_st by its step term only.
 
 #include <filesystem>
 #include <fstream>
@@ -111,6 +112,36 @@ TEST(ControllerPreset, ResolvedTextReadsBackAsTheSamePreset) {
   EXPECT_NE(text.find("inflation_radius: 0.5"), std::string::npos) << text;
   EXPECT_THROW(resolveController(back, loadRobotParams(kDir + "robots/sim_robot.yaml")),
                InputError);
+}
+
+TEST(ControllerPreset, TheStepPresetIsTerranavStWithTheStepTerm) {
+  const ControllerPreset st = loadControllerPreset(kDir + "controllers/terranav_st.yaml");
+  const ControllerPreset step = loadControllerPreset(kDir + "controllers/terranav_st_step.yaml");
+  EXPECT_EQ(step.name, "terranav_st_step");
+  const TermSettings& term = step.costs.term("step");
+  EXPECT_TRUE(term.enabled);
+  EXPECT_DOUBLE_EQ(term.weight, 500.0);
+  EXPECT_DOUBLE_EQ(term.param("critical_m"), 0.02);
+  EXPECT_FALSE(st.costs.term("step").enabled);
+  // Every other term and the MPPI and Sock settings as in terranav_st.
+  for (std::size_t i = 0; i < st.costs.terms.size(); ++i) {
+    const TermSettings &a = st.costs.terms[i], &b = step.costs.terms[i];
+    if (std::string(a.spec->name) == "step") continue;
+    EXPECT_EQ(a.enabled, b.enabled) << a.spec->name;
+    EXPECT_EQ(a.weight, b.weight) << a.spec->name;
+    EXPECT_EQ(a.power, b.power) << a.spec->name;
+    EXPECT_EQ(a.values, b.values) << a.spec->name;
+  }
+  EXPECT_EQ(step.costs.method, st.costs.method);
+  EXPECT_EQ(step.mppi.batch_size, st.mppi.batch_size);
+  EXPECT_EQ(step.mppi.predefined_every_step, st.mppi.predefined_every_step);
+  EXPECT_DOUBLE_EQ(step.terrain.sock_delta_m, st.terrain.sock_delta_m);
+  // Resolved, it asks the analysis for the neighbour step layer (terranav_st does not).
+  const RobotParams disk = loadRobotParams(kDir + "robots/mppi_disk.yaml");
+  EXPECT_TRUE(resolveController(step, disk).terrain.analysis.neighbour_step_layer);
+  EXPECT_FALSE(resolveController(st, disk).terrain.analysis.neighbour_step_layer);
+  // The critical value is the robot's ground clearance, as the preset's header says.
+  EXPECT_DOUBLE_EQ(term.param("critical_m"), disk.clearance_m);
 }
 
 }  // namespace
