@@ -1,6 +1,7 @@
 // terranav study report: tables, comparisons and figures from a study database.
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -16,6 +17,8 @@
 #include "terranav/core/text_hash.hpp"
 #include "terranav/experiments/study.hpp"
 #include "terranav/viz/bar_chart.hpp"
+#include "terranav/viz/colormap.hpp"
+#include "terranav/viz/line_chart.hpp"
 
 namespace terranav {
 
@@ -227,6 +230,71 @@ void writeEffects(const std::vector<TrialRow>& rows, std::ostream& md) {
   }
 }
 
+// Interaction plots: for each grid factor, safe success per level, one line per method (all
+// other factors and the families pooled). Returns the figure files written.
+std::vector<std::string> writeInteractions(const std::vector<TrialRow>& rows,
+                                           const std::vector<std::string>& methods,
+                                           const std::string& base) {
+  std::vector<std::string> factors;
+  for (const TrialRow& r : rows)
+    for (const auto& kv : r.levels)
+      if (kv.first != "sample" &&
+          std::find(factors.begin(), factors.end(), kv.first) == factors.end())
+        factors.push_back(kv.first);
+  std::vector<std::string> files;
+  for (const std::string& f : factors) {
+    std::vector<std::string> levels;  // in trial order, as the study file lists them
+    std::map<std::string, std::map<std::string, std::pair<int, int>>> counts;  // method, level
+    for (const TrialRow& r : rows)
+      for (const auto& [k, v] : r.levels)
+        if (k == f) {
+          if (std::find(levels.begin(), levels.end(), v) == levels.end()) levels.push_back(v);
+          auto& c = counts[r.method][v];
+          ++c.second;
+          c.first += r.reached && r.safe;
+        }
+    if (levels.size() < 2 || levels.size() > kMaxEffectLevels) continue;
+    viz::LineChartSpec chart;
+    chart.title = "safe success by " + f + " and method (95 % Wilson at each point)";
+    chart.x_label = f + ":";
+    for (std::size_t i = 0; i < levels.size(); ++i)
+      chart.x_label += (i ? ", " : " ") + std::to_string(i) + " = " + levels[i];
+    chart.y_label = "safe success (%)";
+    chart.y_min = 0.0;
+    chart.y_max = 100.0;
+    chart.x_min = -0.25;
+    chart.x_max = static_cast<double>(levels.size()) - 0.75;
+    for (std::size_t m = 0; m < methods.size(); ++m) {
+      viz::LineSeries line, whiskers;
+      line.label = methods[m];
+      line.colour = whiskers.colour = viz::categoricalColour(static_cast<int>(m));
+      line.markers = true;
+      whiskers.width_px = 1.0;
+      for (std::size_t i = 0; i < levels.size(); ++i) {
+        const auto [safe, n] = counts[methods[m]][levels[i]];
+        const Interval w = wilsonInterval(safe, n);
+        line.x.push_back(static_cast<double>(i));
+        line.y.push_back(100 * w.estimate);
+        // A vertical segment per point; NaN breaks the line between them.
+        const double x =
+            static_cast<double>(i) + 0.03 * (static_cast<double>(m) - 0.5 * (methods.size() - 1.0));
+        whiskers.x.insert(whiskers.x.end(), {x, x, NAN});
+        whiskers.y.insert(whiskers.y.end(), {100 * w.low, 100 * w.high, NAN});
+      }
+      chart.series.push_back(line);
+      chart.series.push_back(whiskers);
+    }
+    std::string name = "interaction_" + f + ".png";
+    std::replace_if(
+        name.begin(), name.end(),
+        [](char c) { return !std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '.'; },
+        '_');
+    viz::writeLineChartPng(chart, base + name);
+    files.push_back(name);
+  }
+  return files;
+}
+
 void writeTrialsCsv(const std::vector<TrialRow>& rows, const std::string& path) {
   std::vector<std::string> keys;
   for (const TrialRow& r : rows)
@@ -304,6 +372,8 @@ std::string reportStudy(const std::string& db_file, const std::string& dir_in, c
   }
   md << "\n## Effects per factor (all families pooled)\n\n";
   writeEffects(rows, md);
+  for (const std::string& f : writeInteractions(rows, methods, base))
+    md << "\n![Safe success per level and method](" << f << ")\n";
   writeFileAtomically(base + "cells.csv", cells.str());
   if (methods.size() > 1) writeFileAtomically(base + "comparisons.csv", comparisons.str());
   writeTrialsCsv(rows, base + "trials.csv");

@@ -50,8 +50,8 @@ TEST(Study, RunsResumesAndShardsMergeToTheSameRows) {
   EXPECT_EQ(first.trials, 4);
   EXPECT_EQ(first.computed, 4);
   EXPECT_NE(progress.str().find("ETA"), std::string::npos);
-  for (const char* f :
-       {"report.md", "cells.csv", "comparisons.csv", "trials.csv", "safe_success.png"})
+  for (const char* f : {"report.md", "cells.csv", "comparisons.csv", "trials.csv",
+                        "safe_success.png", "interaction_costs.goal.cost_weight.png"})
     EXPECT_TRUE(fs::exists(fs::path(o.output_dir) / f)) << f;
   const std::string report = readFile(first.report_file);
   EXPECT_NE(report.find("McNemar"), std::string::npos);
