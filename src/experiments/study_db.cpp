@@ -42,9 +42,15 @@ StudyDb::StudyDb(const std::string& file) : file_(file) {
     throwInputError(file, "database", "cannot open the study database: " + message, file);
   }
   sqlite3_busy_timeout(db_, 10000);
-  // WAL with NORMAL sync: a commit survives a killed process without an fsync per trial.
-  exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL;");
-  exec(kSchema);
+  try {
+    // WAL with NORMAL sync: a commit survives a killed process without an fsync per trial.
+    exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL;");
+    exec(kSchema);
+  } catch (const InputError&) {
+    sqlite3_close(db_);  // the destructor does not run for a constructor that throws
+    db_ = nullptr;
+    throwInputError(file, "database", "not a study database (SQLite) or not writable", file);
+  }
 }
 
 StudyDb::~StudyDb() { sqlite3_close(db_); }
