@@ -13,6 +13,7 @@ packages=(
   libsqlite3-dev  # study databases
   libgtest-dev libgmock-dev libbenchmark-dev
   pcl-tools  # tests only: PCL's own converters write the binary clouds the readers are checked against
+  slurmctld slurmd slurm-client munge sqlite3  # tests only: a one-node Slurm cluster runs a study as a job array
 )
 
 missing=()

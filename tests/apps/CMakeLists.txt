@@ -52,3 +52,19 @@ add_test(NAME apps.study_kill_resume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_kill_resume.sh $<TARGET_FILE:terranav>)
 set_tests_properties(apps.study_kill_resume PROPERTIES LABELS integration
                      ENVIRONMENT "${TERRANAV_TEST_ENV}" TIMEOUT ${_kill_timeout})
+
+# A study as a Slurm job array on a one-node cluster started on loopback (root and the Slurm and
+# munge packages needed, else skipped): scripts/slurm/ submits it, the merged shards must equal a
+# single-process run. studies/smoke.yaml (32 trials, about 50 s); instrumented, a quarter of it.
+if(TERRANAV_SANITIZE)
+  set(_slurm_spec ${CMAKE_CURRENT_SOURCE_DIR}/slurm_study_small.yaml)
+else()
+  set(_slurm_spec ${PROJECT_SOURCE_DIR}/studies/smoke.yaml)
+endif()
+math(EXPR _slurm_timeout "180 * ${TERRANAV_TEST_SLOWDOWN}")
+add_test(NAME apps.slurm_study
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_study_test.sh $<TARGET_FILE:terranav>
+                 ${PROJECT_SOURCE_DIR} ${_slurm_spec})
+set_tests_properties(apps.slurm_study PROPERTIES LABELS integration PROCESSORS 2
+                     ENVIRONMENT "${TERRANAV_TEST_ENV}" TIMEOUT ${_slurm_timeout}
+                     SKIP_RETURN_CODE 77)
