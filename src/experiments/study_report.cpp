@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "study_db.hpp"
+#include "table1_records.hpp"
 #include "terranav/core/atomic_file.hpp"
 #include "terranav/core/error.hpp"
 #include "terranav/core/statistics.hpp"
@@ -43,16 +44,10 @@ std::string pct(const Interval& i) {
   return o.str();
 }
 
-std::string num(double v, int digits) {
-  if (!std::isfinite(v)) return "-";
-  std::ostringstream o;
-  o << std::fixed << std::setprecision(digits) << v;
-  return o.str();
-}
-
 std::string mean(const Interval& i, int digits) {
   if (std::isnan(i.estimate)) return "-";
-  return num(i.estimate, digits) + " [" + num(i.low, digits) + ", " + num(i.high, digits) + "]";
+  return table1::fmt(i.estimate, digits) + " [" + table1::fmt(i.low, digits) + ", " +
+         table1::fmt(i.high, digits) + "]";
 }
 
 /// Rates and means of a set of trials.
@@ -96,6 +91,15 @@ Groups groupRows(const std::vector<TrialRow>& rows, bool pool) {
   return g;
 }
 
+/// The factor keys of the trials' levels, in order of first appearance.
+std::vector<std::string> levelKeys(const std::vector<TrialRow>& rows) {
+  std::vector<std::string> keys;
+  for (const TrialRow& r : rows)
+    for (const auto& kv : r.levels)
+      if (std::find(keys.begin(), keys.end(), kv.first) == keys.end()) keys.push_back(kv.first);
+  return keys;
+}
+
 /// The method order of the database (first appearance in trial order).
 std::vector<std::string> methodOrder(const std::vector<TrialRow>& rows) {
   std::vector<std::string> out;
@@ -122,20 +126,22 @@ void writeCells(const Groups& groups, const std::vector<std::string>& methods, b
         md << "| " << family << " | " << levels << " | " << m << " | " << s.n << " | "
            << pct(s.reached) << " | " << pct(s.safe) << " | "
            << (physical ? pct(s.physically_safe) + " | " : "") << mean(s.length, 2) << " | "
-           << mean(s.time, 1) << " | " << num(s.control_ms, 2) << " |\n";
+           << mean(s.time, 1) << " | " << table1::fmt(s.control_ms, 2) << " |\n";
         csv << family << ',' << levels << ',' << m << ',' << s.n;
         for (const Interval& i : {s.reached, s.safe})
-          csv << ',' << num(i.estimate, 4) << ',' << num(i.low, 4) << ',' << num(i.high, 4);
-        csv << ',' << num(s.physically_safe.estimate, 4);
+          csv << ',' << table1::fmt(i.estimate, 4) << ',' << table1::fmt(i.low, 4) << ','
+              << table1::fmt(i.high, 4);
+        csv << ',' << table1::fmt(s.physically_safe.estimate, 4);
         for (const Interval& i : {s.length, s.time})
-          csv << ',' << num(i.estimate, 4) << ',' << num(i.low, 4) << ',' << num(i.high, 4);
-        csv << ',' << num(s.control_ms, 3) << '\n';
+          csv << ',' << table1::fmt(i.estimate, 4) << ',' << table1::fmt(i.low, 4) << ','
+              << table1::fmt(i.high, 4);
+        csv << ',' << table1::fmt(s.control_ms, 3) << '\n';
         viz::BarRow bar;
         bar.label = family + " " + m + (levels == "-" ? "" : " " + levels);
         bar.value = 100 * s.safe.estimate;
         bar.low = 100 * s.safe.low;
         bar.high = 100 * s.safe.high;
-        bar.note = num(bar.value, 1) + " % of " + std::to_string(s.n);
+        bar.note = table1::fmt(bar.value, 1) + " % of " + std::to_string(s.n);
         bars.push_back(bar);
       }
 }
@@ -173,12 +179,14 @@ void writeComparison(const std::string& family, const std::string& levels, const
   if (dl.n >= 2 && (dl.high < 0 || dl.low > 0))
     verdict += std::string("; ") + (dl.high < 0 ? a : b) + " shorter";
   md << "| " << family << " | " << levels << " | " << a << " vs " << b << " | " << pairs << " | "
-     << safe_a << " / " << safe_b << " | " << only_a << " / " << only_b << " | " << num(p, 4)
-     << " | " << mean(dl, 3) << " | " << mean(dt, 2) << " | " << verdict << " |\n";
+     << safe_a << " / " << safe_b << " | " << only_a << " / " << only_b << " | "
+     << table1::fmt(p, 4) << " | " << mean(dl, 3) << " | " << mean(dt, 2) << " | " << verdict
+     << " |\n";
   csv << family << ',' << levels << ',' << a << ',' << b << ',' << pairs << ',' << safe_a << ','
-      << safe_b << ',' << only_a << ',' << only_b << ',' << num(p, 6) << ',' << num(dl.estimate, 4)
-      << ',' << num(dl.low, 4) << ',' << num(dl.high, 4) << ',' << num(dt.estimate, 4) << ','
-      << num(dt.low, 4) << ',' << num(dt.high, 4) << '\n';
+      << safe_b << ',' << only_a << ',' << only_b << ',' << table1::fmt(p, 6) << ','
+      << table1::fmt(dl.estimate, 4) << ',' << table1::fmt(dl.low, 4) << ','
+      << table1::fmt(dl.high, 4) << ',' << table1::fmt(dt.estimate, 4) << ','
+      << table1::fmt(dt.low, 4) << ',' << table1::fmt(dt.high, 4) << '\n';
 }
 
 void writeComparisons(const Groups& groups, const std::vector<std::string>& methods,
@@ -201,13 +209,11 @@ void writeComparisons(const Groups& groups, const std::vector<std::string>& meth
 // Marginal rates per level of each factor (the method and every factor with few levels).
 void writeEffects(const std::vector<TrialRow>& rows, std::ostream& md) {
   std::vector<std::string> factors{"method"};
+  for (const std::string& k : levelKeys(rows)) factors.push_back(k);
   std::map<std::string, std::map<std::string, std::vector<const TrialRow*>>> by;
   for (const TrialRow& r : rows) {
     by["method"][r.method].push_back(&r);
-    for (const auto& [k, v] : r.levels) {
-      if (!by.count(k)) factors.push_back(k);
-      by[k][v].push_back(&r);
-    }
+    for (const auto& [k, v] : r.levels) by[k][v].push_back(&r);
   }
   md << "| factor | level | trials | reached % | safe success % | length m (safe successes) |\n"
         "|---|---|---|---|---|---|\n";
@@ -235,12 +241,8 @@ void writeEffects(const std::vector<TrialRow>& rows, std::ostream& md) {
 std::vector<std::string> writeInteractions(const std::vector<TrialRow>& rows,
                                            const std::vector<std::string>& methods,
                                            const std::string& base) {
-  std::vector<std::string> factors;
-  for (const TrialRow& r : rows)
-    for (const auto& kv : r.levels)
-      if (kv.first != "sample" &&
-          std::find(factors.begin(), factors.end(), kv.first) == factors.end())
-        factors.push_back(kv.first);
+  std::vector<std::string> factors = levelKeys(rows);
+  factors.erase(std::remove(factors.begin(), factors.end(), "sample"), factors.end());
   std::vector<std::string> files;
   for (const std::string& f : factors) {
     std::vector<std::string> levels;  // in trial order, as the study file lists them
@@ -287,7 +289,9 @@ std::vector<std::string> writeInteractions(const std::vector<TrialRow>& rows,
     std::string name = "interaction_" + f + ".png";
     std::replace_if(
         name.begin(), name.end(),
-        [](char c) { return !std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '.'; },
+        [](char c) {
+          return !std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '.';
+        },
         '_');
     viz::writeLineChartPng(chart, base + name);
     files.push_back(name);
@@ -296,10 +300,7 @@ std::vector<std::string> writeInteractions(const std::vector<TrialRow>& rows,
 }
 
 void writeTrialsCsv(const std::vector<TrialRow>& rows, const std::string& path) {
-  std::vector<std::string> keys;
-  for (const TrialRow& r : rows)
-    for (const auto& kv : r.levels)
-      if (std::find(keys.begin(), keys.end(), kv.first) == keys.end()) keys.push_back(kv.first);
+  const std::vector<std::string> keys = levelKeys(rows);
   std::ostringstream o;
   o << "trial_index,trial_id,scenario,family,task,seed,method";
   for (const std::string& k : keys) o << ',' << k;

@@ -21,6 +21,7 @@
 #include "terranav/core/error.hpp"
 #include "terranav/core/random.hpp"
 #include "terranav/core/text_hash.hpp"
+#include "terranav/core/text_io.hpp"
 #include "terranav/core/yaml_config.hpp"
 #include "terranav/costs/terrain_model.hpp"
 #include "terranav/costs/trajectory_cost.hpp"
@@ -103,20 +104,15 @@ class Study {
   const std::vector<StudyScenario>& scenarios() const { return scenarios_; }
   const std::vector<Trial>& trials() const { return trials_; }
 
-  // The model of a trial, built on first use (thread-safe).
+  // The model of a trial, built on first use. Not thread-safe: every model is built before
+  // the trials run.
   Model& model(const Trial& t) {
     std::string key = std::to_string(t.scenario) + "|" + std::to_string(t.method);
     for (const Setting& s : t.levels)
       if (!isProtocolKey(s.first) || s.first == "robot") key += "|" + s.first + "=" + s.second;
-    std::shared_ptr<Slot> slot;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      auto& entry = models_[key];
-      if (!entry) entry = std::make_shared<Slot>();
-      slot = entry;
-    }
-    std::call_once(slot->once, [&] { slot->model = buildModel(t); });
-    return *slot->model;
+    std::unique_ptr<Model>& m = models_[key];
+    if (!m) m = buildModel(t);
+    return *m;
   }
 
   // The fingerprint of a trial: build id, scenario content, resolved preset, protocol.
@@ -129,11 +125,6 @@ class Study {
   }
 
  private:
-  struct Slot {
-    std::once_flag once;
-    std::unique_ptr<Model> model;
-  };
-
   std::string protocolText(const Trial& t) const {
     const FollowOptions f;
     std::ostringstream o;
@@ -185,8 +176,7 @@ class Study {
   Spec spec_;
   std::vector<StudyScenario> scenarios_;
   std::vector<Trial> trials_;
-  std::mutex mutex_;
-  std::map<std::string, std::shared_ptr<Slot>> models_;
+  std::map<std::string, std::unique_ptr<Model>> models_;
 };
 
 // A method's `set:` value for a protocol key wins over the default, a factor level over both.
@@ -252,7 +242,7 @@ TrialRow runTrial(Study& s, const Trial& t, Model& m, Path& trajectory) {
   row.path_length_m = r.path_length_m;
   row.final_distance_m = r.final_distance_m;
   row.first_fault = r.first_fault;
-  for (std::size_t i = 0; i < r.events.size(); ++i) row.events += (i ? ";" : "") + r.events[i];
+  row.events = io::joined(r.events, ";");
   row.control_mean_ms = table1::mean(r.control_time_s) * 1e3;
   if (!std::isfinite(row.control_mean_ms)) row.control_mean_ms = 0;
   row.build_id = buildId();
@@ -271,10 +261,17 @@ std::string durationText(double s) {
   return o.str();
 }
 
+/// A trial of this shard with its model and fingerprint.
+struct ShardTrial {
+  const Trial* trial;
+  Model* model;
+  std::string fingerprint;
+};
+
 /// The pending trials on a pool of threads, each committed as it finishes.
 class TrialPool {
  public:
-  TrialPool(Study& study, StudyDb& db, std::vector<const Trial*> pending, std::ostream& progress)
+  TrialPool(Study& study, StudyDb& db, std::vector<ShardTrial> pending, std::ostream& progress)
       : study_(study), db_(db), pending_(std::move(pending)), progress_(progress) {}
 
   void run(int threads) {
@@ -294,15 +291,14 @@ class TrialPool {
   void work() {
     for (std::size_t k; (k = next_.fetch_add(1)) < pending_.size();) {
       if (failed_) return;
-      const Trial& t = *pending_[k];
+      const ShardTrial& p = pending_[k];
       try {
-        Model& m = study_.model(t);
         const Clock::time_point t1 = Clock::now();
         Path trajectory;
-        TrialRow row = runTrial(study_, t, m, trajectory);
+        TrialRow row = runTrial(study_, *p.trial, *p.model, trajectory);
         const Clock::time_point t2 = Clock::now();
         row.wall_time_s = std::chrono::duration<double>(t2 - t1).count();
-        row.fingerprint = study_.fingerprint(t, m);
+        row.fingerprint = p.fingerprint;
         std::lock_guard<std::mutex> lock(mutex_);
         db_.insert(row, study_.spec().record_trajectories ? &trajectory : nullptr);
         ++done_;
@@ -334,7 +330,7 @@ class TrialPool {
 
   Study& study_;
   StudyDb& db_;
-  const std::vector<const Trial*> pending_;
+  const std::vector<ShardTrial> pending_;
   std::ostream& progress_;
   std::atomic<std::size_t> next_{0};
   std::atomic<bool> failed_{false};
@@ -396,9 +392,12 @@ StudySummary runStudy(const StudyOptions& o, std::ostream& progress) {
                                         : dir + "/study.db";
   // Every model of the shard is built (and every preset checked) before the database opens.
   const Clock::time_point models_start = Clock::now();
-  std::vector<std::pair<const Trial*, std::string>> shard;
+  std::vector<ShardTrial> shard;
   for (const Trial& t : s.trials())
-    if (inShard(o, t)) shard.emplace_back(&t, s.fingerprint(t, s.model(t)));
+    if (inShard(o, t)) {
+      Model& m = s.model(t);
+      shard.push_back({&t, &m, s.fingerprint(t, m)});
+    }
   const double models_s = secondsSince(models_start);
   if (!o.resume) fs::remove(summary.db_file);
   StudyDb db(summary.db_file);
@@ -415,15 +414,15 @@ StudySummary runStudy(const StudyOptions& o, std::ostream& progress) {
   // Trials stored under the same fingerprint are done.
   const std::map<std::string, std::string> stored = db.fingerprints();
   std::set<std::string> wanted;
-  std::vector<const Trial*> pending;
-  for (const auto& [t, fingerprint] : shard) {
-    wanted.insert(t->id);
+  std::vector<ShardTrial> pending;
+  for (ShardTrial& p : shard) {
+    wanted.insert(p.trial->id);
     ++summary.trials;
-    const auto it = stored.find(t->id);
-    if (it != stored.end() && it->second == fingerprint)
+    const auto it = stored.find(p.trial->id);
+    if (it != stored.end() && it->second == p.fingerprint)
       ++summary.resumed;
     else
-      pending.push_back(t);
+      pending.push_back(std::move(p));
   }
   for (const auto& [id, fp] : stored)
     if (!wanted.count(id)) ++summary.pruned;
