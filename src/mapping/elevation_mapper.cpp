@@ -47,7 +47,51 @@ bool clipToGrid(const Eigen::Vector2d& a, const Eigen::Vector2d& b, int nx, int 
   return t0 < t1;
 }
 
+// The standard normal's 99 % quantile: the scatter test's false-alarm rate is 1 %.
+constexpr double kScatterQuantileZ = 2.3263;
+
 }  // namespace
+
+double CellScatter::excessVariance(Eigen::Index k) const {
+  const double jump2 = moments(kJump, k);
+  const double n = moments(kCount, k);
+  if (n < 2.0) return jump2;
+  // Chi-square(n - 1) 99 % quantile by Wilson and Hilferty's cube approximation.
+  const double dof = n - 1.0, c = 2.0 / (9.0 * dof);
+  const double root = 1.0 - c + kScatterQuantileZ * std::sqrt(c);
+  const double m2 = moments(kM2, k);
+  if (m2 <= dof * root * root * root) return jump2;
+  return std::max(jump2, (m2 - dof) / moments(kWeight, k) * (n / dof));
+}
+
+void CellScatter::reset(Eigen::Index k, double z, double var_z) {
+  if (var_z > 0.0) {
+    moments.col(k) << static_cast<float>(1.0 / var_z), 1.0f, static_cast<float>(z), 0.0f, 0.0f;
+  } else {
+    moments.col(k).setZero();
+  }
+}
+
+void CellScatter::replace(Eigen::Index k, double z, double var_z, double jump) {
+  const float jump2 = moments(kJump, k);
+  reset(k, z, var_z);
+  moments(kJump, k) = jump2;
+  seeJump(k, jump);
+}
+
+void CellScatter::seeJump(Eigen::Index k, double jump) {
+  moments(kJump, k) = std::max(moments(kJump, k), static_cast<float>(0.25 * jump * jump));
+}
+
+void CellScatter::add(Eigen::Index k, double z, double var_z) {
+  auto m = moments.col(k);
+  const double w = 1.0 / var_z, weight = m(kWeight) + w;
+  const double mean = m(kMean), d = z - mean, new_mean = mean + d * (w / weight);
+  m(kWeight) = static_cast<float>(weight);
+  m(kCount) += 1.0f;
+  m(kMean) = static_cast<float>(new_mean);
+  m(kM2) = static_cast<float>(m(kM2) + w * d * (z - new_mean));
+}
 
 struct ElevationMapper::Scratch {
   mapping_detail::FusionScratch fusion;
@@ -71,6 +115,7 @@ ElevationMapper::ElevationMapper(const GridGeometry& geometry, ElevationMapperPa
       Eigen::MatrixXf::Constant(geometry.size_x, geometry.size_y, min_hvar_);
   raw_.hvar_xy = Eigen::MatrixXf::Zero(geometry.size_x, geometry.size_y);
   raw_.source = CellSourceLayer::Constant(geometry.size_x, geometry.size_y, kUnknown);
+  raw_.scatter.moments = Eigen::Matrix<float, 5, Eigen::Dynamic>::Zero(5, geometry.cellCount());
 }
 
 ElevationMapper::~ElevationMapper() = default;
@@ -93,6 +138,7 @@ inline void ElevationMapper::measure(Eigen::Index k, double z, double var_z,
     var = static_cast<float>(var_z);
     source = kMeasured;
     fresh();
+    raw_.scatter.reset(k, z, var_z);
     ++s.initialised;
     return;
   }
@@ -104,13 +150,19 @@ inline void ElevationMapper::measure(Eigen::Index k, double z, double var_z,
     h = static_cast<float>(h + gain * d);
     var = static_cast<float>(std::max((1.0 - gain) * var_h, params_.min_variance_m2));
     fresh();
+    raw_.scatter.add(k, z, var_z);
     ++s.fused;
-  } else if (d > 0.0) {
+    return;
+  }
+  // Outside the gate: the cell holds two surfaces |d| apart.
+  if (d > 0.0) {
+    raw_.scatter.replace(k, z, var_z, d);
     h = static_cast<float>(z);
     var = static_cast<float>(var_z);
     fresh();
     ++s.replaced;
   } else {
+    raw_.scatter.seeJump(k, d);
     ++s.dropped_below;
   }
 }
@@ -155,6 +207,7 @@ long ElevationMapper::clearAlongRay(const Eigen::Vector3d& from, const Eigen::Ve
         v = std::min(std::max(v, static_cast<float>(above * above)), cap);
         h = static_cast<float>(z_low);
         raw_.source(sx, sy) = kCleared;
+        raw_.scatter.reset(sx + static_cast<Eigen::Index>(sy) * g.size_x, 0.0, 0.0);
         ++cleared;
       }
     }
@@ -319,6 +372,7 @@ long ElevationMapper::fillFootprint(const Eigen::Isometry3d& base_in_map) {
       raw_.hvar_xx(sx, sy) = raw_.hvar_yy(sx, sy) = min_hvar_;
       raw_.hvar_xy(sx, sy) = 0.0f;
       raw_.source(sx, sy) = kFilled;
+      raw_.scatter.reset(sx + static_cast<Eigen::Index>(sy) * g.size_x, 0.0, 0.0);
       ++filled;
     }
   return filled;
@@ -398,6 +452,7 @@ bool ElevationMapper::moveTo(const Eigen::Vector2d& center) {
     raw_.hvar_xx(sx, sy) = raw_.hvar_yy(sx, sy) = min_hvar_;
     raw_.hvar_xy(sx, sy) = 0.0f;
     raw_.source(sx, sy) = kUnknown;
+    raw_.scatter.reset(sx + static_cast<Eigen::Index>(sy) * nx, 0.0, 0.0);
   };
   // Leaving: window columns [0, cols) when moving towards +x, [nx - cols, nx) towards -x.
   const int cols = std::min(std::abs(shift_x), nx), rows = std::min(std::abs(shift_y), ny);
@@ -416,23 +471,34 @@ bool ElevationMapper::moveTo(const Eigen::Vector2d& center) {
 }
 
 const ElevationMap& ElevationMapper::map() {
-  if (raw_.start.ix == 0 && raw_.start.iy == 0) return raw_.map;
-  // Reorder every layer into window order once (grid_map: convertToDefaultStartIndex).
-  const auto reorder = [&](auto& layer) {
-    std::remove_reference_t<decltype(layer)> ordered(layer.rows(), layer.cols());
-    for (int iy = 0; iy < layer.cols(); ++iy)
-      for (int ix = 0; ix < layer.rows(); ++ix)
-        ordered(ix, iy) = layer(raw_.storageX(ix), raw_.storageY(iy));
-    layer.swap(ordered);
-  };
-  reorder(raw_.map.elevation());
-  reorder(raw_.map.variance());
-  reorder(raw_.hvar_xx);
-  reorder(raw_.hvar_yy);
-  reorder(raw_.hvar_xy);
-  reorder(raw_.source);
-  raw_.start = {0, 0};
-  return raw_.map;
+  if (raw_.start.ix != 0 || raw_.start.iy != 0) {
+    // Reorder every layer into window order once (grid_map: convertToDefaultStartIndex).
+    const auto reorder = [&](auto& layer) {
+      std::remove_reference_t<decltype(layer)> ordered(layer.rows(), layer.cols());
+      for (int iy = 0; iy < layer.cols(); ++iy)
+        for (int ix = 0; ix < layer.rows(); ++ix)
+          ordered(ix, iy) = layer(raw_.storageX(ix), raw_.storageY(iy));
+      layer.swap(ordered);
+    };
+    reorder(raw_.map.elevation());
+    reorder(raw_.map.variance());
+    reorder(raw_.hvar_xx);
+    reorder(raw_.hvar_yy);
+    reorder(raw_.hvar_xy);
+    reorder(raw_.source);
+    const int nx = raw_.map.sizeX(), ny = raw_.map.sizeY();
+    Eigen::Matrix<float, 5, Eigen::Dynamic> ordered(5, raw_.scatter.moments.cols());
+    for (int iy = 0; iy < ny; ++iy)
+      for (int ix = 0; ix < nx; ++ix)
+        ordered.col(ix + static_cast<Eigen::Index>(iy) * nx) = raw_.scatter.moments.col(
+            raw_.storageX(ix) + static_cast<Eigen::Index>(raw_.storageY(iy)) * nx);
+    raw_.scatter.moments.swap(ordered);
+    raw_.start = {0, 0};
+  }
+  window_map_ = raw_.map;
+  Eigen::MatrixXf& variance = window_map_.variance();
+  for (Eigen::Index k = 0; k < variance.size(); ++k) variance(k) = raw_.heightVariance(k);
+  return window_map_;
 }
 
 const FusedElevationMap& ElevationMapper::fuse() {

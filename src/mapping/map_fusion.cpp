@@ -141,10 +141,13 @@ void fuseLayers(const RawElevationLayers& raw, double min_variance_m2, FusionScr
   }
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const Eigen::MatrixXf& height = m.elevation();
-  // 2 sigma of every cell once, not once per tap.
-  scratch.two_sigma = 2.0f * m.variance().array().sqrt();
+  // Every cell's height variance and 2 sigma once, not once per tap.
+  scratch.variance.resize(nx, ny);
+  for (Eigen::Index k = 0; k < scratch.variance.size(); ++k)
+    scratch.variance(k) = raw.heightVariance(k);
+  scratch.two_sigma = 2.0f * scratch.variance.array().sqrt();
   const Eigen::MatrixXf& two_sigma = scratch.two_sigma;
-  const Eigen::MatrixXf& variance = m.variance();
+  const Eigen::MatrixXf& variance = scratch.variance;
   for (int iy = 0; iy < ny; ++iy) {
     const int sy = raw.storageY(iy);
     for (int ix = 0; ix < nx; ++ix) {

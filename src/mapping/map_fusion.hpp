@@ -5,12 +5,13 @@
 // diagonal); every known cell inside it contributes with weight = the probability mass of the
 // cell's Gaussian over that neighbour's square, as the product of one-dimensional CDF
 // differences along the ellipse's axes. The fused height is the weighted mean, the fused
-// variance that of the weighted mixture, sum w (v_i + (h_i - mean)^2) / sum w: the height at
-// the cell is one of its neighbours' with the probability of the cell's data being there. It
+// variance that of the weighted mixture, sum w (v_i + (h_i - mean)^2) / sum w (v_i each raw
+// cell's height variance, relief included): the height at the cell is one of its neighbours'
+// with the probability of the cell's data being there. It
 // does not assume the neighbours' errors independent (the variance of their weighted mean
 // held 15 % of the truth within 2 sigma under drifting odometry in a trial of `terranav bench
 // mapping`, where a scan's pose error moves all its cells alike); with exact odometry it is
-// conservative (99.4-100 %). The
+// conservative (99.8-100 %). The
 // lower bound is the smallest h_i - 2 sigma_i with at least 1 % of the weight at or below it, the
 // upper bound the largest h_i + 2 sigma_i with at least 1 % at or above it (the weighted 1 %
 // and 99 % quantiles).
@@ -44,6 +45,7 @@ struct FusionScratch {
   float key_xx = -1.0f, key_yy = -1.0f, key_xy = 0.0f;      ///< that covariance
   std::vector<std::pair<double, double>> values;            ///< (h - 2 sigma, weight): lower bound
   std::vector<std::pair<double, double>> upper;  ///< (-(h + 2 sigma), weight): upper bound
+  Eigen::MatrixXf variance;                      ///< height variance of every raw cell
   Eigen::MatrixXf two_sigma;                     ///< 2 sigma of every raw cell
 };
 

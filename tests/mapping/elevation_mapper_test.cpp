@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "terranav/core/error.hpp"
+#include "terranav/core/random.hpp"
 #include "terranav/mapping/depth_camera.hpp"
 #include "terranav/mapping/elevation_mapper.hpp"
 #include "test_support.hpp"
@@ -34,6 +35,56 @@ TEST(ElevationMapper, FusesTwoMeasurementsLikeAKalmanFilter) {
   EXPECT_EQ(mapper.map().knownCount(), 1);
 }
 
+TEST(ElevationMapper, ScatterBeyondTheNoiseIsReliefInsideTheCell) {
+  ElevationMapperParams p;
+  p.noise = {0.01, 0.0};  // sigma 1 cm: every point below passes the Mahalanobis test
+  ElevationMapper mapper(smallGrid(), p);
+  // 40 points alternating 1.5 cm above and below 0.1 m: their scatter, 2.25e-4 m^2, is
+  // 1.25e-4 more than their noise explains.
+  for (int k = 0; k < 40; ++k)
+    EXPECT_EQ(mapper.integrate(onePoint(0.35, 0.45, k % 2 ? 0.115 : 0.085, 1.0)).replaced, 0);
+  const double kalman = mapper.raw().map.variance()(3, 4);
+  EXPECT_NEAR(kalman, 1e-4 / 40, 1e-7);
+  EXPECT_NEAR(mapper.map().variance()(3, 4) - kalman, 1.25e-4, 0.15e-4);
+  // The fusion starts from the same variance (a lone cell: nothing else to mix).
+  EXPECT_NEAR(mapper.fuse().map.variance()(3, 4), mapper.map().variance()(3, 4), 1e-9);
+  // A point 0.4 m above replaces the estimate: two surfaces d = 0.4 m apart, relief
+  // (d / 2)^2; the scatter starts afresh.
+  const double h = mapper.map().at(3, 4);
+  EXPECT_EQ(mapper.integrate(onePoint(0.35, 0.45, 0.5, 1.0)).replaced, 1);
+  const double up = (0.5 - h) / 2.0;
+  EXPECT_NEAR(mapper.map().variance()(3, 4), 1e-4 + up * up, 1e-7);
+  // A point 0.6 m below is dropped but widens the relief to (0.3 m)^2.
+  EXPECT_EQ(mapper.integrate(onePoint(0.35, 0.45, -0.1, 1.0)).dropped_below, 1);
+  EXPECT_NEAR(mapper.map().at(3, 4), 0.5, 1e-6);
+  EXPECT_NEAR(mapper.map().variance()(3, 4), 1e-4 + 0.09, 1e-6);
+}
+
+TEST(ElevationMapper, PureNoiseKeepsTheVariancesCalibrated) {
+  ElevationMapperParams p;
+  p.noise = {0.01, 0.0};
+  const GridGeometry grid = smallGrid(20, 20);
+  ElevationMapper mapper(grid, p);
+  RandomEngine rng(7);
+  Eigen::ArrayXf noise(50);
+  // 50 points of N(0.1 m, 1 cm) into each of 400 cells: relief terms that fired too often on
+  // noise (the chi-square test on about 1 % of cells, a point past the gate on about 13 %)
+  // would push the coverage of the truth towards 100 %.
+  for (int iy = 0; iy < grid.size_y; ++iy)
+    for (int ix = 0; ix < grid.size_x; ++ix) {
+      rng.fillNormal(noise);
+      for (int k = 0; k < noise.size(); ++k)
+        mapper.integrate(onePoint(0.1 * ix + 0.05, 0.1 * iy + 0.05, 0.1 + 0.01 * noise(k), 1.0));
+    }
+  const ElevationMap& map = mapper.map();
+  int inside = 0;
+  for (int iy = 0; iy < grid.size_y; ++iy)
+    for (int ix = 0; ix < grid.size_x; ++ix)
+      inside += std::abs(map.at(ix, iy) - 0.1) <= 2.0 * std::sqrt(map.variance()(ix, iy));
+  EXPECT_GE(inside, 0.92 * 400);
+  EXPECT_LE(inside, 0.98 * 400);
+}
+
 TEST(ElevationMapper, FartherPointsWeighLess) {
   ElevationMapperParams p;
   p.noise = {0.002, 0.01};
@@ -53,7 +104,9 @@ TEST(ElevationMapper, KeepsTheTopSurfaceAndDropsPointsClearlyBelow) {
   const IntegrationSummary up = mapper.integrate(onePoint(1.05, 0.55, 0.30, 1.0));
   EXPECT_EQ(up.replaced, 1);
   EXPECT_NEAR(mapper.map().at(10, 5), 0.30, 1e-6);
-  EXPECT_NEAR(mapper.map().variance()(10, 5), 1e-4, 1e-9);
+  // The Kalman variance is the new point's; the cell has seen two surfaces 30 cm apart.
+  EXPECT_NEAR(mapper.raw().map.variance()(10, 5), 1e-4, 1e-9);
+  EXPECT_NEAR(mapper.map().variance()(10, 5), 1e-4 + 0.15 * 0.15, 1e-7);
   // 30 cm below the box top: seen through a gap, ignored.
   const IntegrationSummary down = mapper.integrate(onePoint(1.05, 0.55, 0.0, 1.0));
   EXPECT_EQ(down.dropped_below, 1);

@@ -22,6 +22,12 @@
 //    update when it agrees with the cell (Mahalanobis test), taken as the new height when
 //    clearly above (a height map keeps the top surface), dropped when clearly below (seen
 //    through a gap, or noise under a known surface).
+//    Beside the Kalman state, what the points say about relief inside the cell (a slope's or a
+//    staircase's steps, a wall's foot), which no number of points averages away: the scatter
+//    of the fused points beyond what their noise explains (chi-square test, 1 % false alarms),
+//    and the largest jump between two surfaces seen there (a point replaced the estimate or
+//    was dropped). A cell's height variance is the Kalman variance plus that relief variance;
+//    the heights themselves do not depend on it.
 // On request:
 //  - fuse(): each cell's height and variance from the cells inside the confidence ellipse of
 //    its horizontal covariance, weighted by their probability mass, with lower and upper bounds
@@ -105,14 +111,50 @@ enum class CellSource : std::uint8_t {
 };
 using CellSourceLayer = Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic>;
 
+/// What a cell's measurements say about the relief inside it, one column per cell in storage
+/// order: the weighted moments (weights 1 / variance) of the measurements its estimate fused
+/// since it was last replaced, and the largest jump between two surfaces it has seen since it
+/// was first measured (a point clearly above its estimate, which replaced it, or clearly
+/// below, which was dropped).
+struct CellScatter {
+  /// Sum of weights, count, mean, sum w (z - mean)^2, (largest jump / 2)^2.
+  enum Row { kWeight = 0, kCount, kMean, kM2, kJump };
+  Eigen::Matrix<float, 5, Eigen::Dynamic> moments;
+
+  /// The variance of the relief inside cell k, m^2: the larger of
+  ///  - the fused measurements' scatter beyond their noise: 0 unless sum w (z - mean)^2
+  ///    exceeds its chi-square(n - 1) 99 % quantile, else the excess over n - 1 per unit
+  ///    weight, scaled by n / (n - 1) (unbiased for equal weights);
+  ///  - (jump / 2)^2: the cell holds two surfaces and its estimate is one of them, the variance
+  ///    of an even choice between the two.
+  double excessVariance(Eigen::Index k) const;
+  /// Starts cell k afresh (first measurement or cleared): one measurement z of variance
+  /// var_z, or nothing when var_z is 0.
+  void reset(Eigen::Index k, double z, double var_z);
+  /// Cell k's estimate jumped by `jump` up to z (variance var_z): the moments restart at z,
+  /// the largest jump is kept.
+  void replace(Eigen::Index k, double z, double var_z, double jump);
+  /// A point `jump` metres from cell k's estimate was dropped.
+  void seeJump(Eigen::Index k, double jump);
+  /// Adds a measurement z of variance var_z to cell k (Welford's weighted update).
+  void add(Eigen::Index k, double z, double var_z);
+};
+
 /// The mapper's raw layers, a circular buffer over the window: window cell (ix, iy) is stored
 /// at ((ix + start.ix) mod size_x, (iy + start.iy) mod size_y); map's geometry is the window's.
 struct RawElevationLayers {
-  ElevationMap map;                  ///< height and its variance, in storage order
+  ElevationMap map;                  ///< height and its Kalman variance, in storage order
   CellIndex start;                   ///< storage index of window cell (0, 0)
   Eigen::MatrixXf hvar_xx, hvar_yy;  ///< variances of a cell's horizontal position, m^2
   Eigen::MatrixXf hvar_xy;           ///< their covariance, m^2
   CellSourceLayer source;            ///< CellSource of each cell
+  CellScatter scatter;               ///< the fused measurements' moments
+
+  /// The height variance of the cell stored at linear index k: the Kalman variance plus the
+  /// excess scatter of its measurements (relief inside the cell), m^2.
+  float heightVariance(Eigen::Index k) const {
+    return map.variance()(k) + static_cast<float>(scatter.excessVariance(k));
+  }
 
   /// Storage column of window column ix (0 <= ix < size_x).
   int storageX(int ix) const {
@@ -195,8 +237,9 @@ class ElevationMapper {
   /// The result of the last fuse() (empty before the first).
   const FusedElevationMap& fused() const { return fused_; }
 
-  /// The raw map (height and variance) in window order. After moveTo() wrapped the buffer, the
-  /// first call reorders the storage once (moveTo itself never copies cells).
+  /// The raw map in window order: heights and their variances (RawElevationLayers::
+  /// heightVariance). After moveTo() wrapped the buffer, the first call reorders the storage
+  /// once (moveTo itself never copies cells); every call copies the layers into the result.
   const ElevationMap& map();
   /// Every raw layer as stored (circular order: see RawElevationLayers).
   const RawElevationLayers& raw() const { return raw_; }
@@ -220,6 +263,7 @@ class ElevationMapper {
   ElevationMapperParams params_;
   RawElevationLayers raw_;
   FusedElevationMap fused_;
+  ElevationMap window_map_;           // what map() returns
   std::unique_ptr<Scratch> scratch_;  // the fusion's kernel and quantile buffers
   float min_hvar_ = 0.0f;             // (min_horizontal_sigma_cells * resolution)^2
   long fills_ = 0;                    // fillFootprint calls so far
