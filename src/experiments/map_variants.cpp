@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -29,21 +30,78 @@ namespace {
 
 const std::vector<std::string> kFamilies = {"cone", "ramp", "pits"};
 
-// Uniform in [lo, hi), rounded to centimetres so the generated files read cleanly.
-double draw(RandomEngine& rng, double lo, double hi) {
-  return std::round(100.0 * (lo + (hi - lo) * rng.uniform())) / 100.0;
-}
-
 std::string n(double v) { return io::doubleText(v); }
 
+// A parameter of a family's generator: the interval a fixed value must lie in.
+struct ParameterLimits {
+  const char* name;
+  double lo, hi;
+};
+
+const std::map<std::string, std::vector<ParameterLimits>>& generatorParameters() {
+  static const std::map<std::string, std::vector<ParameterLimits>> kParameters = {
+      {"cone",
+       {{"base_diameter_m", 4.0, 9.5},
+        {"top_diameter_m", 0.1, 7.0},
+        {"center_x_m", -3.0, 3.0},
+        {"center_y_m", -3.0, 3.0},
+        {"height_m", 0.05, 5.0}}},
+      {"ramp",
+       {{"height_m", 0.05, 2.0},
+        {"edge_x_m", -3.0, 4.0},
+        {"slope_rad", 0.01, 1.2},
+        {"width_m", 0.3, 7.5},
+        {"center_y_m", -3.85, 3.85}}},
+      {"pits",
+       {{"pit1_x_m", -5.0, 4.5},
+        {"pit2_x_m", -5.0, 4.5},
+        {"length_m", 0.1, 5.0},
+        {"depth_m", 0.005, 1.0}}}};
+  return kParameters;
+}
+
+// The draws of one generated map, in a fixed order from its seeded stream. A parameter the
+// caller fixes is still drawn (its uniform is consumed), so fixing one leaves every other
+// parameter's quantile as it was: the same world but for that parameter. A range that
+// depends on other parameters is taken from their values as used.
+class Draws {
+ public:
+  Draws(RandomEngine& rng, const std::string& family, const MapGeneratorSettings& fixed,
+        const std::string& source)
+      : rng_(rng), family_(family), fixed_(fixed), source_(source) {}
+
+  // Uniform in [lo, hi), rounded to centimetres so the generated files read cleanly.
+  double operator()(const char* name, double lo, double hi) {
+    const double drawn = std::round(100.0 * (lo + (hi - lo) * rng_.uniform())) / 100.0;
+    for (const auto& [key, value] : fixed_)
+      if (key == name) return value;
+    return drawn;
+  }
+  bool coin() { return rng_.uniform() < 0.5; }
+
+  // Throws unless `ok`: the fixed values make an impossible world.
+  void require(bool ok, const char* name, double value, const std::string& why) const {
+    TERRANAV_REQUIRE(ok, source_, std::string("set.") + name, family_ + " generator: " + why,
+                     toText(value));
+  }
+
+ private:
+  RandomEngine& rng_;
+  const std::string& family_;
+  const MapGeneratorSettings& fixed_;
+  const std::string& source_;
+};
+
 // The paper's map 1: a truncated cone off centre, tasks from x = 4.5 to x = -4.5.
-std::string coneTerrain(RandomEngine& rng) {
-  const double base = draw(rng, 5.0, 7.0), top = draw(rng, 1.5, base - 2.5);
+std::string coneTerrain(Draws& d) {
+  const double base = d("base_diameter_m", 5.0, 7.0);
+  const double top = d("top_diameter_m", 1.5, base - 2.5);
+  d.require(top < base, "top_diameter_m", top, "the top must be narrower than the base");
+  const double cx = d("center_x_m", -1.5, 1.5), cy = d("center_y_m", -1.5, 1.5);
   std::ostringstream y;
   y << "  size: [10.0, 10.0]\n  resolution: 0.05\n  primitives:\n"
-    << "    - {type: cone, center: [" << n(draw(rng, -1.5, 1.5)) << ", " << n(draw(rng, -1.5, 1.5))
-    << "], base_diameter: " << n(base) << ", top_diameter: " << n(top)
-    << ", height: " << n(draw(rng, 1.5, 2.5)) << "}\n";
+    << "    - {type: cone, center: [" << n(cx) << ", " << n(cy) << "], base_diameter: " << n(base)
+    << ", top_diameter: " << n(top) << ", height: " << n(d("height_m", 1.5, 2.5)) << "}\n";
   y << "tasks:\n  generate:\n    start_region: [4.5, 4.5, -2.0, 2.0]\n"
        "    goal_region: [-4.5, -4.5, -4.5, 4.5]\n";
   return y.str();
@@ -51,13 +109,17 @@ std::string coneTerrain(RandomEngine& rng) {
 
 // The paper's map 2: an upper surface from x = edge, a ramp of random width and slope onto it,
 // its centre line anywhere across the map (not lined up with the starts at |y| <= 1.75).
-std::string rampTerrain(RandomEngine& rng) {
-  const double height = draw(rng, 0.4, 0.6), edge = draw(rng, 0.5, 2.0);
+std::string rampTerrain(Draws& d) {
+  const double height = d("height_m", 0.4, 0.6), edge = d("edge_x_m", 0.5, 2.0);
   const double min_slope = std::max(0.08, std::atan(height / (edge + 5.0)));
-  const double slope = draw(rng, min_slope + 0.005, 0.12);
-  const double width = draw(rng, 3.0, 4.5), half = 0.5 * width;
-  const double centre = draw(rng, -4.0 + half, 4.0 - half);
+  const double slope = d("slope_rad", min_slope + 0.005, 0.12);
   const double length = height / std::tan(slope);
+  d.require(edge - length >= -5.9, "slope_rad", slope,
+            "the ramp must start on the map (x >= -5.9): atan(height / (edge + 5.9)) or steeper");
+  const double width = d("width_m", 3.0, 4.5), half = 0.5 * width;
+  const double centre = d("center_y_m", -4.0 + half, 4.0 - half);
+  d.require(std::abs(centre) + half <= 4.0, "center_y_m", centre,
+            "the ramp must lie on the map (|center_y| + width / 2 <= 4)");
   std::ostringstream y;
   y << "  size: [12.0, 8.0]\n  resolution: 0.05\n  primitives:\n"
     << "    - {type: plateau, min: [" << n(edge)
@@ -71,16 +133,17 @@ std::string rampTerrain(RandomEngine& rng) {
 }
 
 // The paper's map 3: two pits of random length and depth reaching in from opposite edges.
-std::string pitsTerrain(RandomEngine& rng) {
-  const double x1 = draw(rng, -3.5, -0.5), x2 = draw(rng, x1 + 1.5, 3.5);
-  const bool first_from_top = rng.uniform() < 0.5;
+std::string pitsTerrain(Draws& d) {
+  const double x1 = d("pit1_x_m", -3.5, -0.5), x2 = d("pit2_x_m", x1 + 1.5, 3.5);
+  d.require(x2 >= x1 + 0.5, "pit2_x_m", x2, "the pits must not overlap (pit2_x >= pit1_x + 0.5)");
+  const bool first_from_top = d.coin();
   std::ostringstream y;
   y << "  size: [12.0, 5.0]\n  resolution: 0.05\n  primitives:\n";
   for (const auto& [x, top] : {std::pair{x1, first_from_top}, {x2, !first_from_top}}) {
-    const double length = draw(rng, 2.0, 3.0);
+    const double length = d("length_m", 2.0, 3.0);
     y << "    - {type: pit, min: [" << n(x) << ", " << n(top ? 2.5 - length : -2.5) << "], max: ["
       << n(x + 0.5) << ", " << n(top ? 2.5 : -2.5 + length)
-      << "], depth: " << n(draw(rng, 0.04, 0.06)) << "}\n";
+      << "], depth: " << n(d("depth_m", 0.04, 0.06)) << "}\n";
   }
   y << "tasks:\n  generate:\n    start_region: [-5.5, -5.5, -2.0, 2.0]\n"
        "    goal_region: [5.5, 5.5, -2.0, 2.0]\n";
@@ -89,23 +152,56 @@ std::string pitsTerrain(RandomEngine& rng) {
 
 }  // namespace
 
-std::string mapVariantYaml(const std::string& family, int index, int tasks, std::uint64_t seed) {
+std::vector<std::string> mapGeneratorParameters(const std::string& family) {
+  std::vector<std::string> out;
+  const auto it = generatorParameters().find(family);
+  if (it != generatorParameters().end())
+    for (const ParameterLimits& p : it->second) out.emplace_back(p.name);
+  return out;
+}
+
+void checkMapGeneratorSetting(const std::string& family, const std::string& name, double value,
+                              const std::string& source) {
+  const auto it = generatorParameters().find(family);
+  TERRANAV_REQUIRE(it != generatorParameters().end(), source, "generate",
+                   "unknown family (valid: cone, ramp, pits)", family);
+  for (const ParameterLimits& p : it->second)
+    if (name == p.name) {
+      TERRANAV_REQUIRE(
+          std::isfinite(value) && value >= p.lo && value <= p.hi, source, "set." + name,
+          family + " generator: must lie in [" + toText(p.lo) + ", " + toText(p.hi) + "]",
+          toText(value));
+      return;
+    }
+  std::string valid;
+  for (const ParameterLimits& p : it->second)
+    valid += (valid.empty() ? "" : ", ") + std::string(p.name);
+  throwInputError(source, "set." + name,
+                  "unknown parameter of the " + family + " generator (valid: " + valid + ")", name);
+}
+
+std::string mapVariantYaml(const std::string& family, int index, int tasks, std::uint64_t seed,
+                           const MapGeneratorSettings& fixed, const std::string& source) {
+  for (const auto& [name, value] : fixed) checkMapGeneratorSetting(family, name, value, source);
   const std::uint64_t stream = deriveSeed(
       seed, static_cast<std::uint64_t>(
                 1000 * (std::find(kFamilies.begin(), kFamilies.end(), family) - kFamilies.begin()) +
                 index));
   RandomEngine rng(stream);
+  Draws draws(rng, family, fixed, source);
   std::ostringstream y;
   y << "# A randomised variant of the paper's " << family << " map, made by terranav bench "
-    << "variants (seed " << seed << ", variant " << index << ").\n"
+    << "variants (seed " << seed << ", variant " << index;
+  for (const auto& [name, value] : fixed) y << ", " << name << " " << n(value);
+  y << ").\n"
     << "name: " << family << "_" << index << "\nseed: " << (stream % 1000000)
     << "\nrobot: mppi_disk\nterrain:\n";
   if (family == "cone")
-    y << coneTerrain(rng);
+    y << coneTerrain(draws);
   else if (family == "ramp")
-    y << rampTerrain(rng);
+    y << rampTerrain(draws);
   else
-    y << pitsTerrain(rng);
+    y << pitsTerrain(draws);
   // Tasks only on level ground, away from the features.
   y << "    count: " << tasks
     << "\n    heading: toward_goal\n    clearance_radius: 0.4\n    max_height_spread: 0.02\n";

@@ -1,7 +1,9 @@
 #include "study_spec.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
@@ -103,15 +105,61 @@ ScenarioSource readScenarioSource(const ConfigNode& e) {
     s.file = e.as<std::string>();
     return s;
   }
-  e.allowOnly({"generate", "variants", "tasks", "seed"});
+  e.allowOnly({"generate", "variants", "tasks", "seed", "set"});
   s.family = e.require<std::string>("generate");
   e.check(kFamilies.count(s.family) > 0, "generate", "unknown family (valid: cone, ramp, pits)");
+  if (e.has("set")) {
+    const ConfigNode set = e.child("set");
+    for (const std::string& key : keysOf(set)) {
+      const double value = set.require<double>(key);
+      checkMapGeneratorSetting(s.family, key, value, e.source());
+      s.set.emplace_back(key, value);
+    }
+  }
   s.variants = e.require<int>("variants");
   e.check(s.variants >= 1 && s.variants <= 1000, "variants", "must be between 1 and 1000");
   e.read("tasks", s.tasks);
   e.check(s.tasks >= 1 && s.tasks <= 1000, "tasks", "must be between 1 and 1000");
   s.seed = readSeed(e, 1);
   return s;
+}
+
+// A factor level that must be a number.
+double levelNumber(const ConfigNode& factors, const std::string& key, const std::string& level) {
+  char* end = nullptr;
+  const double v = std::strtod(level.c_str(), &end);
+  if (level.empty() || end != level.c_str() + level.size() || !std::isfinite(v))
+    throwInputError(factors.source(), factors.keyPath(key), "a level must be a number", level);
+  return v;
+}
+
+// A `world.<parameter>` factor: numeric levels within the parameter's limits, for a parameter of
+// at least one generated source that does not fix it already.
+Factor readWorldFactor(const ConfigNode& factors, const std::string& key,
+                       const std::vector<ScenarioSource>& sources) {
+  const std::string name = key.substr(6);
+  Factor f{key, scalarList(factors.child(key))};
+  factors.check(!f.levels.empty(), key, "at least one level");
+  factors.check(std::set<std::string>(f.levels.begin(), f.levels.end()).size() == f.levels.size(),
+                key, "levels must be distinct");
+  bool used = false;
+  for (const ScenarioSource& src : sources) {
+    const std::vector<std::string> names = mapGeneratorParameters(src.family);
+    if (std::find(names.begin(), names.end(), name) == names.end()) continue;
+    used = true;
+    for (const auto& fixed : src.set)
+      factors.check(fixed.first != name, key,
+                    "the " + src.family + " source fixes it already with set:");
+    for (const std::string& level : f.levels)
+      checkMapGeneratorSetting(src.family, name, levelNumber(factors, key, level),
+                               factors.source());
+  }
+  factors.check(used, key,
+                "no generated scenario has this parameter (cone: " +
+                    io::joined(mapGeneratorParameters("cone"), ", ") +
+                    "; ramp: " + io::joined(mapGeneratorParameters("ramp"), ", ") +
+                    "; pits: " + io::joined(mapGeneratorParameters("pits"), ", ") + ")");
+  return f;
 }
 
 Method readMethod(const ConfigNode& methods, const std::string& name) {
@@ -173,6 +221,8 @@ bool isProtocolKey(const std::string& key) {
   return key == "reference" || key == "planner" || key == "plant" || key == "robot";
 }
 
+bool isWorldKey(const std::string& key) { return key.rfind("world.", 0) == 0; }
+
 std::string Trial::level(const std::string& key, const std::string& fallback) const {
   for (const Setting& s : levels)
     if (s.first == key) return s.second;
@@ -202,6 +252,10 @@ Spec loadSpec(const std::string& file) {
   if (root.has("factors")) {
     const ConfigNode factors = root.child("factors");
     for (const std::string& key : keysOf(factors)) {
+      if (isWorldKey(key)) {
+        spec.world_factors.push_back(readWorldFactor(factors, key, spec.scenarios));
+        continue;
+      }
       checkSettingKey(factors, key);
       Factor f{key, scalarList(factors.child(key))};
       factors.check(!f.levels.empty(), key, "at least one level");
@@ -217,17 +271,24 @@ Spec loadSpec(const std::string& file) {
   return spec;
 }
 
+namespace {
+
+// Every combination of `combos` with a level of `f` (f's level varies fastest).
+void crossWith(std::vector<std::vector<Setting>>& combos, const Factor& f) {
+  std::vector<std::vector<Setting>> next;
+  for (const auto& partial : combos)
+    for (const std::string& level : f.levels) {
+      next.push_back(partial);
+      next.back().emplace_back(f.key, level);
+    }
+  combos = std::move(next);
+}
+
+}  // namespace
+
 std::vector<std::vector<Setting>> levelCombinations(const Spec& spec) {
   std::vector<std::vector<Setting>> grid{{}};
-  for (const Factor& f : spec.factors) {
-    std::vector<std::vector<Setting>> next;
-    for (const auto& partial : grid)
-      for (const std::string& level : f.levels) {
-        next.push_back(partial);
-        next.back().emplace_back(f.key, level);
-      }
-    grid = std::move(next);
-  }
+  for (const Factor& f : spec.factors) crossWith(grid, f);
   const Sampling& s = spec.sampling;
   if (s.count == 0) return grid;
   // One column of draws per key: Latin hypercube = a seeded permutation of the strata, one
@@ -261,6 +322,23 @@ std::vector<std::vector<Setting>> levelCombinations(const Spec& spec) {
   return out;
 }
 
+namespace {
+
+// The world levels of a generated source: its `set:` values, then every combination of the
+// `world.*` factors whose parameter its family has (one empty combination when none).
+std::vector<std::vector<Setting>> worldCombinations(const Spec& spec, const ScenarioSource& src) {
+  std::vector<Setting> fixed;
+  for (const auto& [name, value] : src.set)
+    fixed.emplace_back("world." + name, io::doubleText(value));
+  std::vector<std::vector<Setting>> combos{fixed};
+  const std::vector<std::string> names = mapGeneratorParameters(src.family);
+  for (const Factor& f : spec.world_factors)
+    if (std::find(names.begin(), names.end(), f.key.substr(6)) != names.end()) crossWith(combos, f);
+  return combos;
+}
+
+}  // namespace
+
 std::vector<StudyScenario> loadScenarios(const Spec& spec, const std::string& source_dir,
                                          const std::string& authors_data_dir,
                                          const std::string& generated_dir) {
@@ -281,13 +359,19 @@ std::vector<StudyScenario> loadScenarios(const Spec& spec, const std::string& so
     fs::create_directories(generated_dir + "/robots");
     fs::copy_file(source_dir + "/scenarios/robots/mppi_disk.yaml",
                   generated_dir + "/robots/mppi_disk.yaml", fs::copy_options::overwrite_existing);
-    for (int k = 0; k < src.variants; ++k) {
-      const std::string label =
-          src.family + "_" + std::to_string(src.seed) + "_" + std::to_string(k);
-      const std::string path = generated_dir + "/" + label + ".yaml";
-      writeFileAtomically(path, mapVariantYaml(src.family, k, src.tasks, src.seed));
-      out.push_back({label, src.family, loadScenario(path, context), ""});
-    }
+    for (const std::vector<Setting>& world : worldCombinations(spec, src))
+      for (int k = 0; k < src.variants; ++k) {
+        std::string label = src.family + "_" + std::to_string(src.seed) + "_" + std::to_string(k);
+        MapGeneratorSettings fixed;
+        for (const Setting& w : world) {
+          fixed.emplace_back(w.first.substr(6), std::stod(w.second));
+          label += "_" + w.first.substr(6) + "=" + w.second;
+        }
+        const std::string path = generated_dir + "/" + label + ".yaml";
+        writeFileAtomically(path,
+                            mapVariantYaml(src.family, k, src.tasks, src.seed, fixed, spec.file));
+        out.push_back({label, src.family, loadScenario(path, context), "", world});
+      }
   }
   std::set<std::string> labels;
   for (StudyScenario& s : out) {
@@ -338,11 +422,12 @@ std::vector<Trial> expandTrials(const Spec& spec, const std::vector<StudyScenari
             t.task_index = ti;
             t.task = scenarios[si].scenario.tasks[ti].id;
             t.seed = seed;
-            t.levels = combo;
+            t.levels = scenarios[si].levels;
+            t.levels.insert(t.levels.end(), combo.begin(), combo.end());
             std::string key = "scenario=" + scenarios[si].label +
                               ";task=" + std::to_string(t.task) + ";seed=" + std::to_string(seed) +
                               ";method=" + spec.methods[mi].name;
-            for (const Setting& s : combo) key += ";" + s.first + "=" + s.second;
+            for (const Setting& s : t.levels) key += ";" + s.first + "=" + s.second;
             char id[17];
             std::snprintf(id, sizeof id, "%016llx", static_cast<unsigned long long>(hashText(key)));
             t.id = id;

@@ -23,6 +23,8 @@ struct ScenarioSource {
   int variants = 0;
   int tasks = 20;  ///< tasks per generated map
   std::uint64_t seed = 1;
+  /// Generator parameters fixed for every map of the source (`set:`), as (name, value).
+  std::vector<std::pair<std::string, double>> set;
 };
 
 /// A method: a controller preset (name under scenarios/controllers or a file) and the preset
@@ -55,6 +57,9 @@ struct Spec {
   std::vector<ScenarioSource> scenarios;
   std::vector<Method> methods;
   std::vector<Factor> factors;
+  /// `world.<parameter>` factors: each level generates the maps of every generated source whose
+  /// family has that parameter (mapGeneratorParameters), the other draws kept.
+  std::vector<Factor> world_factors;
   Sampling sampling;  ///< count 0: none
   bool record_trajectories = false;
 };
@@ -64,6 +69,8 @@ Spec loadSpec(const std::string& file);
 
 /// Trial-level keys besides preset keys (mppi.*, costs.*, terrain.*, robot_overrides.*).
 bool isProtocolKey(const std::string& key);
+/// A generator parameter of the world (`world.<name>`): it selects the map, not the preset.
+bool isWorldKey(const std::string& key);
 
 /// A loaded scenario of the study and the group its results are reported under.
 struct StudyScenario {
@@ -71,6 +78,8 @@ struct StudyScenario {
   std::string family;  ///< generated: the family; a file: its scenario name
   Scenario scenario;
   std::string content_hash;  ///< map cells, tasks and robot: what a trial's result depends on
+  /// A generated map's fixed parameters ("world.<name>", value): its trials' first levels.
+  std::vector<Setting> levels;
 };
 
 /// One trial.
@@ -81,7 +90,8 @@ struct Trial {
   int task = 0;  ///< task id
   std::size_t task_index = 0;
   std::uint64_t seed = 0;
-  std::vector<Setting> levels;  ///< grid factors in spec order, then the draw (with "sample")
+  /// The scenario's world levels, grid factors in spec order, then the draw (with "sample").
+  std::vector<Setting> levels;
   /// The setting of `key` (method `set:` first is not included), or `fallback`.
   std::string level(const std::string& key, const std::string& fallback) const;
 };

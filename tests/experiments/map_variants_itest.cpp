@@ -3,6 +3,8 @@
 
 #include <filesystem>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -36,6 +38,52 @@ TEST(MapVariants, TheGeneratorIsSeededAndItsWorldsLoad) {
     }
   }
   fs::remove_all(dir);
+}
+
+// The lines of a generated world that differ from another's.
+std::vector<std::string> differingLines(const std::string& a, const std::string& b) {
+  std::istringstream sa(a), sb(b);
+  std::vector<std::string> out;
+  std::string la, lb;
+  while (std::getline(sa, la) && std::getline(sb, lb))
+    if (la != lb) out.push_back(lb);
+  return out;
+}
+
+TEST(MapVariants, AFixedParameterChangesOnlyItself) {
+  const std::string ramp = mapVariantYaml("ramp", 1, 10, 7);
+  const std::vector<std::string> lines =
+      differingLines(ramp, mapVariantYaml("ramp", 1, 10, 7, {{"width_m", 2.0}}));
+  ASSERT_EQ(lines.size(), 2u);  // the comment, and the ramp with its width
+  EXPECT_NE(lines[0].find("width_m 2"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[1].find("type: ramp"), std::string::npos) << lines[1];
+  EXPECT_NE(lines[1].find("width: 2,"), std::string::npos) << lines[1];
+  // Both pits take a fixed depth; nothing else moves.
+  const std::vector<std::string> pits = differingLines(
+      mapVariantYaml("pits", 0, 10, 7), mapVariantYaml("pits", 0, 10, 7, {{"depth_m", 0.1}}));
+  ASSERT_EQ(pits.size(), 3u);
+  for (std::size_t i = 1; i < pits.size(); ++i)
+    EXPECT_NE(pits[i].find("depth: 0.1}"), std::string::npos) << pits[i];
+}
+
+TEST(MapVariants, ImpossibleGeneratorSettingsNameTheParameter) {
+  const auto message = [](const MapGeneratorSettings& fixed) {
+    try {
+      mapVariantYaml("ramp", 0, 10, 7, fixed, "study.yaml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message({{"wdth_m", 2.0}}).find("unknown parameter of the ramp generator"),
+            std::string::npos);
+  EXPECT_NE(message({{"width_m", 9.0}}).find("set.width_m"), std::string::npos);
+  // A ramp of 0.6 m at 0.02 rad would start 30 m before the map does.
+  EXPECT_NE(message({{"height_m", 0.6}, {"slope_rad", 0.02}}).find("must start on the map"),
+            std::string::npos);
+  EXPECT_EQ(message({{"width_m", 2.0}}), "");
+  EXPECT_EQ(mapGeneratorParameters("cone").size(), 5u);
+  EXPECT_TRUE(mapGeneratorParameters("hill").empty());
 }
 
 TEST(MapVariants, ASmallRunWritesItsFilesAndResumes) {

@@ -77,15 +77,17 @@ TEST(StudySpec, LatinHypercubeDrawsOneValuePerStratum) {
   EXPECT_EQ(levelCombinations(loadSpec(writeSpec("lhs", body))), combos);  // seeded
 }
 
+// The error a study file gives, or "no error".
+std::string error(const std::string& name, const std::string& body) {
+  try {
+    loadSpec(writeSpec(name, body));
+  } catch (const InputError& e) {
+    return std::string(e.what());
+  }
+  return std::string("no error");
+}
+
 TEST(StudySpec, BadFilesNameTheKeyAndValue) {
-  const auto error = [](const std::string& name, const std::string& body) {
-    try {
-      loadSpec(writeSpec(name, body));
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   EXPECT_NE(error("b1", std::string(kBase) + "factors: {reference: [line, curvy]}\n").find("curvy"),
             std::string::npos);
   EXPECT_NE(error("b2", std::string(kBase) + "factors: {speed: [1, 2]}\n").find("speed"),
@@ -96,6 +98,51 @@ TEST(StudySpec, BadFilesNameTheKeyAndValue) {
       error("b5", std::string(kBase) + "factors: {reference: [line, line]}\n").find("distinct"),
       std::string::npos);
   EXPECT_NE(error("b6", std::string(kBase) + "colour: red\n").find("colour"), std::string::npos);
+}
+
+TEST(StudySpec, WorldFactorsGenerateAMapPerLevel) {
+  const std::string sources =
+      "name: w\nseeds: 1\ntasks: 2\nscenarios:\n  - scenarios/pits.yaml\n"
+      "  - {generate: ramp, variants: 2, tasks: 3, seed: 4}\n"
+      "  - {generate: cone, variants: 1, tasks: 2, seed: 4, set: {height_m: 1.0}}\n"
+      "methods:\n  SR+: terranav_sr\n";
+  const std::string body = sources + "factors:\n  world.width_m: [2.0, 4.0]\n";
+  const Spec spec = loadSpec(writeSpec("world", body));
+  const auto scenarios = loadScenarios(spec, TERRANAV_SOURCE_DIR, "",
+                                       (fs::temp_directory_path() / "terranav_study_gen").string());
+  // pits; ramp at width 2 and 4, two maps each; one cone.
+  ASSERT_EQ(scenarios.size(), 6u);
+  EXPECT_EQ(scenarios[1].label, "ramp_4_0_width_m=2.0");
+  EXPECT_EQ(scenarios[3].label, "ramp_4_0_width_m=4.0");
+  EXPECT_EQ(scenarios[5].label, "cone_4_0_height_m=1");
+  EXPECT_NE(scenarios[1].content_hash, scenarios[3].content_hash);
+  const std::vector<Trial> trials = expandTrials(spec, scenarios);
+  ASSERT_EQ(trials.size(), 2u + 4u * 2u + 2u);
+  EXPECT_TRUE(trials[0].levels.empty());  // a file scenario has no world levels
+  EXPECT_EQ(trials[2].level("world.width_m", ""), "2.0");
+  EXPECT_EQ(trials.back().level("world.height_m", ""), "1");
+  // The pits trials keep their ids without the world factor.
+  const std::vector<Trial> plain = trialsOf(writeSpec("world_plain", sources));
+  EXPECT_EQ(plain[0].id, trials[0].id);
+  EXPECT_EQ(plain[1].id, trials[1].id);
+}
+
+TEST(StudySpec, BadWorldSettingsNameTheKeyAndValue) {
+  const std::string ramp =
+      "name: t\nseeds: 1\nscenarios:\n  - {generate: ramp, variants: 1, tasks: 2}\n"
+      "methods:\n  SR+: terranav_sr\n";
+  EXPECT_NE(error("w1", ramp + "factors: {world.wdth_m: [2]}\n").find("no generated scenario"),
+            std::string::npos);
+  EXPECT_NE(error("w2", ramp + "factors: {world.width_m: [wide]}\n").find("must be a number"),
+            std::string::npos);
+  EXPECT_NE(error("w3", ramp + "factors: {world.width_m: [100]}\n").find("set.width_m"),
+            std::string::npos);
+  const std::string fixed =
+      "name: t\nseeds: 1\nscenarios:\n  - {generate: ramp, variants: 1, tasks: 2, "
+      "set: {width_m: 3}}\nmethods:\n  SR+: terranav_sr\n";
+  EXPECT_NE(error("w4", fixed + "factors: {world.width_m: [2]}\n").find("fixes it already"),
+            std::string::npos);
+  EXPECT_EQ(error("w5", fixed), "no error");
 }
 
 TrialRow row(const std::string& id, long long index, int steps) {

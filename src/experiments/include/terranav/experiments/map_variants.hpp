@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <iosfwd>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "terranav/core/run_info.hpp"
@@ -36,8 +37,28 @@ struct MapVariantsOptions {
   void validate() const;
 };
 
+/// Fixed values of a generator's parameters, (name, value): e.g. {"width_m", 3.0} for ramps.
+using MapGeneratorSettings = std::vector<std::pair<std::string, double>>;
+
+/// The parameters of a family's generator, in draw order:
+///  - cone: base_diameter_m, top_diameter_m, center_x_m, center_y_m, height_m;
+///  - ramp: height_m, edge_x_m (where the upper surface starts), slope_rad, width_m, center_y_m;
+///  - pits: pit1_x_m, pit2_x_m (their -x edges), length_m, depth_m (both pits).
+/// Empty for an unknown family.
+std::vector<std::string> mapGeneratorParameters(const std::string& family);
+
+/// Throws InputError naming `source`, "set.<name>" and the value unless `name` is a parameter
+/// of `family` and `value` lies within its limits.
+void checkMapGeneratorSetting(const std::string& family, const std::string& name, double value,
+                              const std::string& source);
+
 /// The scenario YAML of variant `index` of `family` (cone, ramp or pits), drawn from `seed`.
-std::string mapVariantYaml(const std::string& family, int index, int tasks, std::uint64_t seed);
+/// `fixed` parameters replace their draws; every parameter is still drawn, so the others keep
+/// the values they have without it (the same world but for the fixed ones). Throws InputError
+/// naming `source` for an unknown parameter, a value out of its limits or an impossible world.
+std::string mapVariantYaml(const std::string& family, int index, int tasks, std::uint64_t seed,
+                           const MapGeneratorSettings& fixed = {},
+                           const std::string& source = "map generator");
 
 /// What the run did.
 struct MapVariantsSummary {
