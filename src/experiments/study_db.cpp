@@ -22,8 +22,11 @@ CREATE TABLE IF NOT EXISTS trials(
   wall_time_s REAL NOT NULL, build_id TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS trial_levels(trial_id TEXT NOT NULL, position INTEGER NOT NULL,
   factor TEXT NOT NULL, level TEXT NOT NULL, PRIMARY KEY(trial_id, factor));
-CREATE TABLE IF NOT EXISTS trajectories(trial_id TEXT NOT NULL, step INTEGER NOT NULL,
-  x REAL NOT NULL, y REAL NOT NULL, yaw REAL NOT NULL, PRIMARY KEY(trial_id, step));
+DROP TABLE IF EXISTS trajectories;
+CREATE TABLE IF NOT EXISTS steps(trial_id TEXT NOT NULL, step INTEGER NOT NULL,
+  x REAL NOT NULL, y REAL NOT NULL, yaw REAL NOT NULL, v REAL, w REAL, min_cost REAL,
+  collision_free INTEGER, valid INTEGER NOT NULL, goal_distance_m REAL NOT NULL,
+  control_ms REAL, PRIMARY KEY(trial_id, step));
 )sql";
 
 struct StatementDeleter {
@@ -117,10 +120,10 @@ std::map<std::string, std::string> StudyDb::fingerprints() const {
   return out;
 }
 
-void StudyDb::insert(const TrialRow& r, const Path* trajectory) {
+void StudyDb::insert(const TrialRow& r, const std::vector<StepRow>* steps) {
   exec("BEGIN IMMEDIATE;");
   try {
-    for (const char* table : {"trial_levels", "trajectories"}) {
+    for (const char* table : {"trial_levels", "steps"}) {
       const Statement d = prepare(
           db_, file_, (std::string("DELETE FROM ") + table + " WHERE trial_id = ?1;").c_str());
       bindText(d.get(), 1, r.trial_id);
@@ -164,24 +167,62 @@ void StudyDb::insert(const TrialRow& r, const Path* trajectory) {
       bindText(l.get(), 4, r.levels[i].second);
       step(db_, file_, l.get());
     }
-    if (trajectory) {
-      const Statement t =
-          prepare(db_, file_, "INSERT INTO trajectories VALUES(?1, ?2, ?3, ?4, ?5);");
-      for (std::size_t i = 0; i < trajectory->size(); ++i) {
-        sqlite3_reset(t.get());
-        bindText(t.get(), 1, r.trial_id);
-        sqlite3_bind_int(t.get(), 2, static_cast<int>(i));
-        sqlite3_bind_double(t.get(), 3, (*trajectory)[i].x);
-        sqlite3_bind_double(t.get(), 4, (*trajectory)[i].y);
-        sqlite3_bind_double(t.get(), 5, (*trajectory)[i].yaw);
-        step(db_, file_, t.get());
-      }
-    }
+    if (steps) insertSteps(r.trial_id, *steps);
     exec("COMMIT;");
   } catch (...) {
     sqlite3_exec(db_, "ROLLBACK;", nullptr, nullptr, nullptr);
     throw;
   }
+}
+
+void StudyDb::insertSteps(const std::string& trial_id, const std::vector<StepRow>& steps) {
+  const Statement t = prepare(
+      db_, file_, "INSERT INTO steps VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12);");
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const StepRow& p = steps[i];
+    sqlite3_reset(t.get());
+    sqlite3_clear_bindings(t.get());  // NULL where no command was sent
+    bindText(t.get(), 1, trial_id);
+    sqlite3_bind_int(t.get(), 2, static_cast<int>(i));
+    sqlite3_bind_double(t.get(), 3, p.x);
+    sqlite3_bind_double(t.get(), 4, p.y);
+    sqlite3_bind_double(t.get(), 5, p.yaw);
+    if (p.has_command) {
+      sqlite3_bind_double(t.get(), 6, p.v);
+      sqlite3_bind_double(t.get(), 7, p.w);
+      sqlite3_bind_double(t.get(), 8, p.min_cost);
+      sqlite3_bind_int(t.get(), 9, p.collision_free);
+      sqlite3_bind_double(t.get(), 12, p.control_ms);
+    }
+    sqlite3_bind_int(t.get(), 10, p.valid ? 1 : 0);
+    sqlite3_bind_double(t.get(), 11, p.goal_distance_m);
+    step(db_, file_, t.get());
+  }
+}
+
+std::vector<StepRow> StudyDb::steps(const std::string& trial_id) const {
+  std::vector<StepRow> out;
+  const Statement s = prepare(db_, file_,
+                              "SELECT x, y, yaw, v, w, min_cost, collision_free, valid, "
+                              "goal_distance_m, control_ms FROM steps WHERE trial_id = ?1 "
+                              "ORDER BY step;");
+  bindText(s.get(), 1, trial_id);
+  while (sqlite3_step(s.get()) == SQLITE_ROW) {
+    StepRow p;
+    p.x = sqlite3_column_double(s.get(), 0);
+    p.y = sqlite3_column_double(s.get(), 1);
+    p.yaw = sqlite3_column_double(s.get(), 2);
+    p.has_command = sqlite3_column_type(s.get(), 3) != SQLITE_NULL;
+    p.v = sqlite3_column_double(s.get(), 3);
+    p.w = sqlite3_column_double(s.get(), 4);
+    p.min_cost = sqlite3_column_double(s.get(), 5);
+    p.collision_free = sqlite3_column_int(s.get(), 6);
+    p.valid = sqlite3_column_int(s.get(), 7) != 0;
+    p.goal_distance_m = sqlite3_column_double(s.get(), 8);
+    p.control_ms = sqlite3_column_double(s.get(), 9);
+    out.push_back(p);
+  }
+  return out;
 }
 
 void StudyDb::pruneTo(const std::set<std::string>& keep) {
@@ -194,7 +235,7 @@ void StudyDb::pruneTo(const std::set<std::string>& keep) {
       bindText(k.get(), 1, id);
       step(db_, file_, k.get());
     }
-    for (const char* table : {"trials", "trial_levels", "trajectories"})
+    for (const char* table : {"trials", "trial_levels", "steps"})
       exec(std::string("DELETE FROM ") + table +
            " WHERE trial_id NOT IN (SELECT trial_id FROM keep);");
     exec("COMMIT;");
@@ -279,7 +320,7 @@ void StudyDb::mergeFrom(const std::string& other) {
     exec("BEGIN IMMEDIATE;");
     exec("INSERT OR IGNORE INTO main.trials SELECT * FROM shard.trials;");
     exec("INSERT OR IGNORE INTO main.trial_levels SELECT * FROM shard.trial_levels;");
-    exec("INSERT OR IGNORE INTO main.trajectories SELECT * FROM shard.trajectories;");
+    exec("INSERT OR IGNORE INTO main.steps SELECT * FROM shard.steps;");
     exec("COMMIT;");
   } catch (...) {
     sqlite3_exec(db_, "ROLLBACK;", nullptr, nullptr, nullptr);

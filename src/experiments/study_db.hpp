@@ -39,6 +39,19 @@ struct TrialRow {
   std::string build_id;
 };
 
+/// One step of a trial (with record_trajectories): the pose after it and what produced it.
+/// Step 0 is the start: its command, cost, sample count and control time are absent (NULL).
+struct StepRow {
+  double x = 0.0, y = 0.0, yaw = 0.0;
+  bool has_command = false;  ///< false at step 0
+  double v = 0.0, w = 0.0;   ///< the command sent, m/s and rad/s
+  double min_cost = 0.0;     ///< MPPI's lowest sample cost
+  int collision_free = 0;    ///< MPPI samples free of collision
+  bool valid = true;         ///< the pose passes the validity predicate
+  double goal_distance_m = 0.0;
+  double control_ms = 0.0;  ///< wall time of the control computation
+};
+
 /// An open study database.
 class StudyDb {
  public:
@@ -56,13 +69,15 @@ class StudyDb {
 
   /// trial id -> fingerprint of every stored trial.
   std::map<std::string, std::string> fingerprints() const;
-  /// Stores (or replaces) one trial with its levels and, when given, its trajectory, in one
+  /// Stores (or replaces) one trial with its levels and, when given, its steps, in one
   /// transaction.
-  void insert(const TrialRow& row, const Path* trajectory);
+  void insert(const TrialRow& row, const std::vector<StepRow>* steps);
   /// Removes every trial whose id is not in `keep` (a trial the spec no longer has).
   void pruneTo(const std::set<std::string>& keep);
   /// Every stored trial in trial order, with its levels.
   std::vector<TrialRow> rows() const;
+  /// The stored steps of one trial in step order (empty without record_trajectories).
+  std::vector<StepRow> steps(const std::string& trial_id) const;
 
   /// Copies every trial of `other` (a shard) in; a trial present in both must be identical but
   /// for timing, and both must come from the same study file, else InputError.
@@ -70,6 +85,7 @@ class StudyDb {
 
  private:
   void exec(const std::string& sql) const;
+  void insertSteps(const std::string& trial_id, const std::vector<StepRow>& steps);
 
   std::string file_;
   sqlite3* db_ = nullptr;

@@ -190,8 +190,37 @@ std::string protocolLevel(const Study& s, const Trial& t, const std::string& key
   return t.level(key, v);
 }
 
-// Runs one trial; returns its row (without timing) and trajectory.
-TrialRow runTrial(Study& s, const Trial& t, Model& m, Path& trajectory) {
+// The per-step rows of a run: the start, then the pose after each control step with what led
+// there.
+std::vector<StepRow> stepRows(const FollowResult& f, const NavTask& task) {
+  std::vector<StepRow> out;
+  const std::size_t n = std::min(f.trajectory.size(), f.step_log.size() + 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    StepRow p;
+    p.x = f.trajectory[i].x;
+    p.y = f.trajectory[i].y;
+    p.yaw = f.trajectory[i].yaw;
+    if (i == 0) {
+      p.valid = f.start_valid;
+      p.goal_distance_m = distance(f.trajectory[0], task.goal);
+    } else {
+      const FollowStep& s = f.step_log[i - 1];
+      p.has_command = true;
+      p.v = s.command.v;
+      p.w = s.command.w;
+      p.min_cost = s.min_cost;
+      p.collision_free = s.collision_free;
+      p.valid = s.valid;
+      p.goal_distance_m = s.goal_distance_m;
+      if (i - 1 < f.control_time_s.size()) p.control_ms = 1e3 * f.control_time_s[i - 1];
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
+// Runs one trial; returns its row (without timing) and its steps.
+TrialRow runTrial(Study& s, const Trial& t, Model& m, std::vector<StepRow>& steps) {
   const StudyScenario& sc = s.scenarios()[static_cast<std::size_t>(t.scenario)];
   const NavTask& task = sc.scenario.tasks[t.task_index];
   MppiParams params = m.setup.mppi;
@@ -248,7 +277,7 @@ TrialRow runTrial(Study& s, const Trial& t, Model& m, Path& trajectory) {
   row.control_mean_ms = table1::mean(r.control_time_s) * 1e3;
   if (!std::isfinite(row.control_mean_ms)) row.control_mean_ms = 0;
   row.build_id = buildId();
-  trajectory = r.trajectory;
+  steps = stepRows(f, task);
   return row;
 }
 
@@ -296,13 +325,13 @@ class TrialPool {
       const ShardTrial& p = pending_[k];
       try {
         const Clock::time_point t1 = Clock::now();
-        Path trajectory;
-        TrialRow row = runTrial(study_, *p.trial, *p.model, trajectory);
+        std::vector<StepRow> steps;
+        TrialRow row = runTrial(study_, *p.trial, *p.model, steps);
         const Clock::time_point t2 = Clock::now();
         row.wall_time_s = std::chrono::duration<double>(t2 - t1).count();
         row.fingerprint = p.fingerprint;
         std::lock_guard<std::mutex> lock(mutex_);
-        db_.insert(row, study_.spec().record_trajectories ? &trajectory : nullptr);
+        db_.insert(row, study_.spec().record_trajectories ? &steps : nullptr);
         ++done_;
         trial_s_ += row.wall_time_s;
         machinery_s_ += secondsSince(t2);

@@ -68,6 +68,7 @@ FollowResult followTask(MppiController& controller, const PoseValidity& validity
   FollowResult result;
   StuckDetector stuck(options.stuck_window_steps, options.stuck_min_progress_m);
   result.control_time_s.reserve(static_cast<std::size_t>(options.max_steps));
+  result.step_log.reserve(static_cast<std::size_t>(options.max_steps));
   // Reference: the straight line from the current pose to the goal. The authors resample it
   // every 0.1 m; the distance to that polyline of collinear points is the distance to the line
   // segment, so the two end points carry the same reference.
@@ -79,8 +80,9 @@ FollowResult followTask(MppiController& controller, const PoseValidity& validity
       if (result.unsafe_poses == 0) result.first_fault = toString(fault);
       ++result.unsafe_poses;
     }
+    return fault == PoseFault::kNone;
   };
-  check(sim.pose());
+  result.start_valid = check(sim.pose());
   FollowStatus status = FollowStatus::kTimeout;
   double goal_distance = distance(sim.pose(), task.goal);
   bool ended = false;
@@ -112,8 +114,10 @@ FollowResult followTask(MppiController& controller, const PoseValidity& validity
       blocked_run = 0;
     }
     sim.step(command.twist);
-    check(sim.pose());
+    const bool valid = check(sim.pose());
     goal_distance = distance(sim.pose(), task.goal);
+    result.step_log.push_back(
+        {command.twist, command.min_cost, command.collision_free, valid, goal_distance});
     stuck.update(goal_distance);
     if (blocked_run >= options.blocked_steps_to_abort) {
       status = FollowStatus::kCollision;

@@ -1,6 +1,7 @@
 // terranav study end to end on a small study: run, resume, lost trials rerun, shards merged
 // equal to the single-process run, the report's files, and preset keys that reach the trials.
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -87,6 +88,37 @@ TEST(Study, RunsResumesAndShardsMergeToTheSameRows) {
   const std::string merged = (dir / "merged.db").string();
   mergeStudies(merged, shards, progress);
   EXPECT_EQ(resultRows(merged), single);
+  fs::remove_all(dir);
+}
+
+TEST(Study, RecordsEveryStepWithWhatLedToIt) {
+  const fs::path dir = fs::temp_directory_path() / "terranav_study_steps";
+  fs::remove_all(dir);
+  StudyOptions o = options(dir,
+                           "name: steps\nseeds: 1\ntasks: 1\nscenarios: [scenarios/pits.yaml]\n"
+                           "methods: {ST+: terranav_st}\nrecord_trajectories: true\n");
+  o.threads = 1;
+  std::ostringstream progress;
+  const StudySummary s = runStudy(o, progress);
+  const study::StudyDb db(s.db_file);
+  const std::vector<study::TrialRow> rows = db.rows();
+  ASSERT_EQ(rows.size(), 1u);
+  const std::vector<study::StepRow> steps = db.steps(rows[0].trial_id);
+  ASSERT_EQ(static_cast<int>(steps.size()), rows[0].steps + 1);  // the start and every step
+  EXPECT_FALSE(steps[0].has_command);
+  int invalid = 0;
+  double length = 0.0;
+  for (std::size_t i = 1; i < steps.size(); ++i) {
+    EXPECT_TRUE(steps[i].has_command);
+    EXPECT_LE(std::abs(steps[i].v), 0.5 + 1e-9) << i;  // the robot's speed limit
+    EXPECT_GT(steps[i].collision_free, 0) << i;
+    EXPECT_GE(steps[i].control_ms, 0.0);
+    invalid += !steps[i].valid;
+    length += std::hypot(steps[i].x - steps[i - 1].x, steps[i].y - steps[i - 1].y);
+  }
+  EXPECT_EQ(rows[0].safe, rows[0].reached && invalid == 0 && steps[0].valid);
+  EXPECT_NEAR(length, rows[0].path_length_m, 1e-6);
+  EXPECT_NEAR(steps.back().goal_distance_m, rows[0].final_distance_m, 1e-9);
   fs::remove_all(dir);
 }
 

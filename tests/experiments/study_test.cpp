@@ -169,8 +169,22 @@ TEST(StudyDb, StoresPrunesAndMergesShards) {
   {
     StudyDb da(a), db(b);
     for (StudyDb* d : {&da, &db}) d->setMeta("study", "t"), d->setMeta("spec_hash", "h");
-    const Path trajectory = {{0, 0, 0}, {1, 0, 0}};
-    da.insert(row("x", 0, 10), &trajectory);
+    StepRow start, moved;
+    moved.x = 1.0;
+    moved.has_command = true;
+    moved.v = 0.4;
+    moved.collision_free = 12;
+    moved.valid = false;
+    const std::vector<StepRow> steps = {start, moved};
+    da.insert(row("x", 0, 10), &steps);
+    const std::vector<StepRow> back = da.steps("x");
+    ASSERT_EQ(back.size(), 2u);
+    EXPECT_FALSE(back[0].has_command);  // NULL command at the start
+    EXPECT_TRUE(back[0].valid);
+    EXPECT_EQ(back[1].x, 1.0);
+    EXPECT_EQ(back[1].v, 0.4);
+    EXPECT_EQ(back[1].collision_free, 12);
+    EXPECT_FALSE(back[1].valid);
     da.insert(row("y", 1, 20), nullptr);
     db.insert(row("z", 2, 30), nullptr);
     db.insert(row("y", 1, 20), nullptr);  // in both shards, identical

@@ -40,6 +40,15 @@ enum class FollowStatus {
 /// Lower-case name ("reached", "timeout", "stuck", "collision", "tipped").
 const char* toString(FollowStatus status);
 
+/// One control step of a run.
+struct FollowStep {
+  Twist command;                 ///< what the controller sent (the plant limits it further)
+  double min_cost = 0.0;         ///< the lowest sample cost MPPI saw
+  int collision_free = 0;        ///< MPPI samples free of collision
+  bool valid = true;             ///< the pose after the step passes the validity predicate
+  double goal_distance_m = 0.0;  ///< after the step
+};
+
 /// Everything a run produced.
 struct FollowResult {
   FollowStatus status = FollowStatus::kTimeout;
@@ -54,6 +63,8 @@ struct FollowResult {
   std::string first_fault;             ///< fault of the first invalid pose ("" if none)
   int all_collision_steps = 0;         ///< control steps that returned the stop status
   std::vector<double> control_time_s;  ///< wall time of each control computation
+  std::vector<FollowStep> step_log;    ///< one per control step (trajectory[i + 1] is its pose)
+  bool start_valid = true;             ///< the start pose passes the validity predicate
   PlantKind plant = PlantKind::kKinematic;
   std::vector<PoseSample3> trajectory3d;  ///< executed 3D trajectory (Bullet plant)
   std::vector<SimEvent> events;           ///< physical events (Bullet plant)
