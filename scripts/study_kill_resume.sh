@@ -5,20 +5,23 @@
 #
 #   scripts/study_kill_resume.sh BIN SPEC OUTDIR [KILLS] [THREADS]
 #
-# BIN: the terranav binary; OUTDIR: a fresh output folder (its study.db is the one checked);
-# KILLS (default 1): how many times to kill, evenly spread over the trials; THREADS (default 1).
-# Prints one line per kill and resume, then a summary; exits 1 at the first broken promise.
+# BIN: the terranav binary (run a copy when the tree may be rebuilt meanwhile: a new build id
+# would make every stored trial stale); OUTDIR: a fresh output folder (its study.db is the one
+# checked; kill_resume.log beside it keeps the lines printed); KILLS (default 1): how many times
+# to kill, evenly spread over the trials; THREADS (default 1). The runs' own logs and the trial
+# list go to a scratch folder, removed at the end. Exits 1 at the first broken promise.
 set -euo pipefail
 bin=$1 spec=$2 out=$3 kills=${4:-1} threads=${5:-1}
 [ ! -e "$out/study.db" ] || { echo "$out/study.db exists: give a fresh folder"; exit 1; }
 mkdir -p "$out"
 log=$out/kill_resume.log
 : >"$log"
-trap 'kill -9 "${pid:-0}" 2>/dev/null || true' EXIT
-"$bin" study "$spec" --list >"$out/list.tsv"
-name=$(head -1 "$out/list.tsv" | sed -n 's/^# study \(.*\): [0-9]* trials$/\1/p')
-total=$(head -1 "$out/list.tsv" | sed -n 's/^# study .*: \([0-9]*\) trials$/\1/p')
-[ -n "$total" ] || { echo "no trial count in: $(head -1 "$out/list.tsv")"; exit 1; }
+scratch=$(mktemp -d)
+trap 'kill -9 "${pid:-0}" 2>/dev/null || true; rm -rf "$scratch"' EXIT
+"$bin" study "$spec" --list >"$scratch/list.tsv"
+name=$(head -1 "$scratch/list.tsv" | sed -n 's/^# study \(.*\): [0-9]* trials$/\1/p')
+total=$(head -1 "$scratch/list.tsv" | sed -n 's/^# study .*: \([0-9]*\) trials$/\1/p')
+[ -n "$total" ] || { echo "no trial count in: $(head -1 "$scratch/list.tsv")"; exit 1; }
 reported=0
 # The header of a run's log, "...; S stored, R to run ...", into $stored and $to_run (false
 # while the run has not written it).
@@ -37,14 +40,14 @@ check_header() {
 }
 for k in $(seq 1 "$kills"); do
   target=$((total * k / (kills + 1)))
-  "$bin" study "$spec" --output "$out" --threads "$threads" --no-report 2>"$out/run_$k.log" &
+  "$bin" study "$spec" --output "$out" --threads "$threads" --no-report 2>"$scratch/run_$k.log" &
   pid=$!
-  until parse_header "$out/run_$k.log"; do
+  until parse_header "$scratch/run_$k.log"; do
     kill -0 "$pid" 2>/dev/null || { echo "run $k ended without a header"; exit 1; }
     sleep 0.05
   done
   check_header
-  done_count() { grep -o '[0-9]*/'"$to_run"' trials' "$out/run_$k.log" | tail -1 | cut -d/ -f1; }
+  done_count() { grep -o '[0-9]*/'"$to_run"' trials' "$scratch/run_$k.log" | tail -1 | cut -d/ -f1; }
   until n=$(done_count || true); [ -n "$n" ] && [ $((stored + n)) -ge "$target" ]; do
     kill -0 "$pid" 2>/dev/null || { echo "run $k ended before it was killed"; exit 1; }
     sleep 0.05
@@ -57,18 +60,17 @@ for k in $(seq 1 "$kills"); do
     tee -a "$log"
 done
 start=$(date +%s)
-"$bin" study "$spec" --output "$out" --threads "$threads" 2>"$out/run_last.log"
-parse_header "$out/run_last.log" || { echo "no resume line in run_last.log"; exit 1; }
+"$bin" study "$spec" --output "$out" --threads "$threads" 2>"$scratch/run_last.log"
+parse_header "$scratch/run_last.log" || { echo "no resume line in run_last.log"; exit 1; }
 check_header
-grep -q "^study $name: $to_run trials in" "$out/run_last.log" ||
+grep "^study $name: $to_run trials in" "$scratch/run_last.log" | tee -a "$log" | grep -q . ||
   { echo "the last run did not run exactly $to_run trials"; exit 1; }
 echo "resume: $stored stored, ran the other $to_run in $(($(date +%s) - start)) s" | tee -a "$log"
 # Every listed trial once, and nothing else.
-cut -f2 "$out/list.tsv" | tail -n +3 | LC_ALL=C sort >"$out/listed_ids.txt"
-sqlite3 "$out/study.db" 'SELECT trial_id FROM trials ORDER BY trial_id' >"$out/stored_ids.txt"
+cut -f2 "$scratch/list.tsv" | tail -n +3 | LC_ALL=C sort >"$scratch/listed_ids.txt"
+sqlite3 "$out/study.db" 'SELECT trial_id FROM trials ORDER BY trial_id' >"$scratch/stored_ids.txt"
 rows=$(sqlite3 "$out/study.db" 'SELECT COUNT(*) FROM trials')
 [ "$rows" -eq "$total" ] || { echo "the database holds $rows rows for $total trials"; exit 1; }
-cmp -s "$out/listed_ids.txt" "$out/stored_ids.txt" ||
+cmp -s "$scratch/listed_ids.txt" "$scratch/stored_ids.txt" ||
   { echo "the stored trial ids are not the listed ones"; exit 1; }
-rm -f "$out/listed_ids.txt" "$out/stored_ids.txt"
 echo "the database holds each of the $total trials once" | tee -a "$log"
