@@ -238,6 +238,36 @@ void writeEffects(const std::vector<TrialRow>& rows, std::ostream& md) {
 
 // Interaction plots: for each grid factor, safe success per level, one line per method (all
 // other factors and the families pooled). Returns the figure files written.
+// Where a factor's levels are x: at their values when every level is a number (a weight, a
+// width), else at 0, 1, 2, ... with the levels named in the axis label.
+std::vector<double> levelPositions(const std::vector<std::string>& levels, const std::string& f,
+                                   viz::LineChartSpec& chart) {
+  std::vector<double> x;
+  for (const std::string& level : levels) {
+    char* end = nullptr;
+    const double v = std::strtod(level.c_str(), &end);
+    if (level.empty() || end != level.c_str() + level.size() || !std::isfinite(v)) break;
+    x.push_back(v);
+  }
+  if (x.size() == levels.size()) {
+    const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
+    const double pad = 0.08 * std::max(*hi - *lo, 1e-9);
+    chart.x_label = f;
+    chart.x_min = *lo - pad;
+    chart.x_max = *hi + pad;
+    return x;
+  }
+  x.clear();
+  chart.x_label = f + ":";
+  for (std::size_t i = 0; i < levels.size(); ++i) {
+    chart.x_label += (i ? ", " : " ") + std::to_string(i) + " = " + levels[i];
+    x.push_back(static_cast<double>(i));
+  }
+  chart.x_min = -0.25;
+  chart.x_max = static_cast<double>(levels.size()) - 0.75;
+  return x;
+}
+
 std::vector<std::string> writeInteractions(const std::vector<TrialRow>& rows,
                                            const std::vector<std::string>& methods,
                                            const std::string& base) {
@@ -258,14 +288,13 @@ std::vector<std::string> writeInteractions(const std::vector<TrialRow>& rows,
     if (levels.size() < 2 || levels.size() > kMaxEffectLevels) continue;
     viz::LineChartSpec chart;
     chart.title = "safe success by " + f + " and method (95 % Wilson at each point)";
-    chart.x_label = f + ":";
-    for (std::size_t i = 0; i < levels.size(); ++i)
-      chart.x_label += (i ? ", " : " ") + std::to_string(i) + " = " + levels[i];
+    const std::vector<double> at = levelPositions(levels, f, chart);
+    // Whiskers 3 % of a level's share of the axis apart (0.03 on the index axis).
+    const double spread =
+        0.03 * (chart.x_max - chart.x_min) / (static_cast<double>(levels.size()) - 0.5);
     chart.y_label = "safe success (%)";
     chart.y_min = 0.0;
     chart.y_max = 100.0;
-    chart.x_min = -0.25;
-    chart.x_max = static_cast<double>(levels.size()) - 0.75;
     for (std::size_t m = 0; m < methods.size(); ++m) {
       viz::LineSeries line, whiskers;
       line.label = methods[m];
@@ -275,11 +304,10 @@ std::vector<std::string> writeInteractions(const std::vector<TrialRow>& rows,
       for (std::size_t i = 0; i < levels.size(); ++i) {
         const auto [safe, n] = counts[methods[m]][levels[i]];
         const Interval w = wilsonInterval(safe, n);
-        line.x.push_back(static_cast<double>(i));
+        line.x.push_back(at[i]);
         line.y.push_back(100 * w.estimate);
-        // A vertical segment per point; NaN breaks the line between them.
-        const double x =
-            static_cast<double>(i) + 0.03 * (static_cast<double>(m) - 0.5 * (methods.size() - 1.0));
+        // A vertical segment per point, the methods' a little apart; NaN breaks the line.
+        const double x = at[i] + spread * (static_cast<double>(m) - 0.5 * (methods.size() - 1.0));
         whiskers.x.insert(whiskers.x.end(), {x, x, NAN});
         whiskers.y.insert(whiskers.y.end(), {100 * w.low, 100 * w.high, NAN});
       }
@@ -289,9 +317,7 @@ std::vector<std::string> writeInteractions(const std::vector<TrialRow>& rows,
     std::string name = "interaction_" + f + ".png";
     std::replace_if(
         name.begin(), name.end(),
-        [](char c) {
-          return !std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '.';
-        },
+        [](char c) { return !std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '.'; },
         '_');
     viz::writeLineChartPng(chart, base + name);
     files.push_back(name);
