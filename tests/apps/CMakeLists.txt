@@ -53,12 +53,14 @@ add_test(NAME apps.study_kill_resume
 set_tests_properties(apps.study_kill_resume PROPERTIES LABELS integration
                      ENVIRONMENT "${TERRANAV_TEST_ENV}" TIMEOUT ${_kill_timeout})
 
-# Seeded results do not depend on which of glibc's CPU-dispatched libm variants runs.
-math(EXPR _libm_timeout "120 * ${TERRANAV_TEST_SLOWDOWN}")
-add_test(NAME apps.libm_code_paths
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/libm_paths_test.sh $<TARGET_FILE:terranav>)
-set_tests_properties(apps.libm_code_paths PROPERTIES LABELS integration
-                     ENVIRONMENT "${TERRANAV_TEST_ENV}" TIMEOUT ${_libm_timeout})
+# Seeded results do not depend on which of glibc's CPU-dispatched libm variants runs (a property
+# of the optimised binary: the sanitizer pass leaves it out).
+if(NOT TERRANAV_SANITIZE)
+  add_test(NAME apps.libm_code_paths
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/libm_paths_test.sh $<TARGET_FILE:terranav>)
+  set_tests_properties(apps.libm_code_paths PROPERTIES LABELS integration
+                       ENVIRONMENT "${TERRANAV_TEST_ENV}" TIMEOUT 120)
+endif()
 
 # A study as a Slurm job array on a one-node cluster started on loopback (root and the Slurm and
 # munge packages needed, else skipped): scripts/slurm/ submits it, the merged shards must equal a
