@@ -22,7 +22,6 @@ CREATE TABLE IF NOT EXISTS trials(
   wall_time_s REAL NOT NULL, build_id TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS trial_levels(trial_id TEXT NOT NULL, position INTEGER NOT NULL,
   factor TEXT NOT NULL, level TEXT NOT NULL, PRIMARY KEY(trial_id, factor));
-DROP TABLE IF EXISTS trajectories;
 CREATE TABLE IF NOT EXISTS steps(trial_id TEXT NOT NULL, step INTEGER NOT NULL,
   x REAL NOT NULL, y REAL NOT NULL, yaw REAL NOT NULL, v REAL, w REAL, min_cost REAL,
   collision_free INTEGER, valid INTEGER NOT NULL, goal_distance_m REAL NOT NULL,
