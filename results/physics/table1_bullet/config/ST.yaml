@@ -28,6 +28,9 @@ costs:
     slope_traversability: {enabled: true, cost_weight: 20, cost_power: 1, inflation_radius: 0.75}
     slope: {enabled: true, cost_weight: 10, cost_power: 1}
     roughness: {enabled: true, cost_weight: 1000, cost_power: 1}
+    step: {enabled: false, cost_weight: 500, cost_power: 1, critical_m: 0}
+    stability: {enabled: false, cost_weight: 10, cost_power: 1, min_margin_rad: 0}
+    variance: {enabled: false, cost_weight: 1000, cost_power: 1, critical_m: 0}
 terrain:
   sock_delta_m: 0.15
   sock_lambda: 5
