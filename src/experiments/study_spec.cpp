@@ -137,7 +137,7 @@ double levelNumber(const ConfigNode& factors, const std::string& key, const std:
 // at least one generated source that does not fix it already.
 Factor readWorldFactor(const ConfigNode& factors, const std::string& key,
                        const std::vector<ScenarioSource>& sources) {
-  const std::string name = key.substr(6);
+  const std::string name = worldParameter(key);
   Factor f{key, scalarList(factors.child(key))};
   factors.check(!f.levels.empty(), key, "at least one level");
   factors.check(std::set<std::string>(f.levels.begin(), f.levels.end()).size() == f.levels.size(),
@@ -221,7 +221,9 @@ bool isProtocolKey(const std::string& key) {
   return key == "reference" || key == "planner" || key == "plant" || key == "robot";
 }
 
-bool isWorldKey(const std::string& key) { return key.rfind("world.", 0) == 0; }
+bool isWorldKey(const std::string& key) { return key.rfind(kWorldPrefix, 0) == 0; }
+
+std::string worldParameter(const std::string& key) { return key.substr(kWorldPrefix.size()); }
 
 std::string Trial::level(const std::string& key, const std::string& fallback) const {
   for (const Setting& s : levels)
@@ -329,11 +331,12 @@ namespace {
 std::vector<std::vector<Setting>> worldCombinations(const Spec& spec, const ScenarioSource& src) {
   std::vector<Setting> fixed;
   for (const auto& [name, value] : src.set)
-    fixed.emplace_back("world." + name, io::doubleText(value));
+    fixed.emplace_back(kWorldPrefix + name, io::doubleText(value));
   std::vector<std::vector<Setting>> combos{fixed};
   const std::vector<std::string> names = mapGeneratorParameters(src.family);
   for (const Factor& f : spec.world_factors)
-    if (std::find(names.begin(), names.end(), f.key.substr(6)) != names.end()) crossWith(combos, f);
+    if (std::find(names.begin(), names.end(), worldParameter(f.key)) != names.end())
+      crossWith(combos, f);
   return combos;
 }
 
@@ -364,8 +367,8 @@ std::vector<StudyScenario> loadScenarios(const Spec& spec, const std::string& so
         std::string label = src.family + "_" + std::to_string(src.seed) + "_" + std::to_string(k);
         MapGeneratorSettings fixed;
         for (const Setting& w : world) {
-          fixed.emplace_back(w.first.substr(6), std::stod(w.second));
-          label += "_" + w.first.substr(6) + "=" + w.second;
+          fixed.emplace_back(worldParameter(w.first), std::stod(w.second));
+          label += "_" + worldParameter(w.first) + "=" + w.second;
         }
         const std::string path = generated_dir + "/" + label + ".yaml";
         writeFileAtomically(path,

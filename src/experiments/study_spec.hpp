@@ -69,8 +69,11 @@ Spec loadSpec(const std::string& file);
 
 /// Trial-level keys besides preset keys (mppi.*, costs.*, terrain.*, robot_overrides.*).
 bool isProtocolKey(const std::string& key);
-/// A generator parameter of the world (`world.<name>`): it selects the map, not the preset.
+/// The prefix of a generator parameter's key: `world.<name>` selects the map, not the preset.
+inline const std::string kWorldPrefix = "world.";
 bool isWorldKey(const std::string& key);
+/// `<name>` of `world.<name>`.
+std::string worldParameter(const std::string& key);
 
 /// A loaded scenario of the study and the group its results are reported under.
 struct StudyScenario {
