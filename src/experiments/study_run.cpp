@@ -219,8 +219,8 @@ std::vector<StepRow> stepRows(const FollowResult& f, const NavTask& task) {
   return out;
 }
 
-// Runs one trial; returns its row (without timing) and its steps.
-TrialRow runTrial(Study& s, const Trial& t, Model& m, std::vector<StepRow>& steps) {
+// Runs one trial; returns its row (without timing) and, when `steps` is given, its steps.
+TrialRow runTrial(Study& s, const Trial& t, Model& m, std::vector<StepRow>* steps) {
   const StudyScenario& sc = s.scenarios()[static_cast<std::size_t>(t.scenario)];
   const NavTask& task = sc.scenario.tasks[t.task_index];
   MppiParams params = m.setup.mppi;
@@ -277,7 +277,7 @@ TrialRow runTrial(Study& s, const Trial& t, Model& m, std::vector<StepRow>& step
   row.control_mean_ms = table1::mean(r.control_time_s) * 1e3;
   if (!std::isfinite(row.control_mean_ms)) row.control_mean_ms = 0;
   row.build_id = buildId();
-  steps = stepRows(f, task);
+  if (steps) *steps = stepRows(f, task);
   return row;
 }
 
@@ -325,13 +325,14 @@ class TrialPool {
       const ShardTrial& p = pending_[k];
       try {
         const Clock::time_point t1 = Clock::now();
+        const bool record = study_.spec().record_trajectories;
         std::vector<StepRow> steps;
-        TrialRow row = runTrial(study_, *p.trial, *p.model, steps);
+        TrialRow row = runTrial(study_, *p.trial, *p.model, record ? &steps : nullptr);
         const Clock::time_point t2 = Clock::now();
         row.wall_time_s = std::chrono::duration<double>(t2 - t1).count();
         row.fingerprint = p.fingerprint;
         std::lock_guard<std::mutex> lock(mutex_);
-        db_.insert(row, study_.spec().record_trajectories ? &steps : nullptr);
+        db_.insert(row, record ? &steps : nullptr);
         ++done_;
         trial_s_ += row.wall_time_s;
         machinery_s_ += secondsSince(t2);
