@@ -27,7 +27,7 @@ function(terranav_add_test_program layer)
     endif()
     string(REPLACE "/" "_" _name "${layer}")
     set(_target terranav_${_name}_${kind}s)
-    add_executable(${_target} ${_sources})
+    add_executable(${_target} ${_sources} ${PROJECT_SOURCE_DIR}/tests/support/private_temp_dir.cpp)
     target_link_libraries(${_target} PRIVATE ${T_DEPS} GTest::gtest GTest::gtest_main)
     target_compile_definitions(${_target} PRIVATE
       TERRANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

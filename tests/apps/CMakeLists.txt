@@ -7,7 +7,8 @@ if(NOT TARGET terranav)
 endif()
 
 get_property(_layers GLOBAL PROPERTY TERRANAV_LAYER_TARGETS)
-add_executable(terranav_apps_tests cli_common_test.cpp ${PROJECT_SOURCE_DIR}/src/apps/cli_common.cpp)
+add_executable(terranav_apps_tests cli_common_test.cpp ${PROJECT_SOURCE_DIR}/src/apps/cli_common.cpp
+               ${PROJECT_SOURCE_DIR}/tests/support/private_temp_dir.cpp)
 target_include_directories(terranav_apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/apps)
 target_link_libraries(terranav_apps_tests PRIVATE ${_layers} GTest::gtest GTest::gtest_main)
 terranav_set_build_flags(terranav_apps_tests)
