@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "terranav/core/exact_math.hpp"
 #include "terranav/costs/cost_term.hpp"
 #include "terranav/costs/term_kernels.hpp"
 
@@ -15,12 +16,22 @@ class ReferenceTerm final : public CostTermModel {
  public:
   void accumulate(const StepView& s, float* acc) const override {
     const ReferenceSegments& r = *s.reference;
-    for (int k = 0; k < s.samples; ++k) {
-      float best = std::numeric_limits<float>::infinity();
-      for (int j = 0; j < r.count; ++j)
-        best = std::min(best, kernels::pointSegmentDistance2(s.x[k], s.y[k], r.ax[j], r.ay[j],
-                                                             r.dx[j], r.dy[j], r.inv_len2[j]));
-      acc[k] += std::sqrt(best);
+    // Samples in the inner loop, so that it vectorises. Each sample still sees the same
+    // operations in the same order, so the sums are the same to the bit.
+    constexpr int kChunk = 64;
+    float best[kChunk];
+    for (int k0 = 0; k0 < s.samples; k0 += kChunk) {
+      const int n = std::min(kChunk, s.samples - k0);
+      const float *x = s.x + k0, *y = s.y + k0;
+      std::fill(best, best + n, std::numeric_limits<float>::infinity());
+      for (int j = 0; j < r.count; ++j) {
+        const float ax = r.ax[j], ay = r.ay[j], dx = r.dx[j], dy = r.dy[j], il = r.inv_len2[j];
+        for (int k = 0; k < n; ++k)
+          best[k] =
+              std::min(best[k], kernels::pointSegmentDistance2(x[k], y[k], ax, ay, dx, dy, il));
+      }
+      sqrtInPlace(best, n);
+      for (int k = 0; k < n; ++k) acc[k0 + k] += best[k];
     }
   }
   double finish(float acc, const TrajectoryEnd& end) const override {

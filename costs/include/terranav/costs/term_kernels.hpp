@@ -13,7 +13,9 @@ namespace kernels {
 inline float pointSegmentDistance2(float px, float py, float ax, float ay, float dx, float dy,
                                    float inv_len2) {
   const float rx = px - ax, ry = py - ay;
-  const float s = std::clamp((rx * dx + ry * dy) * inv_len2, 0.0f, 1.0f);
+  // min(max()) rather than std::clamp: the same value for every input, NaN and -0 included,
+  // without branches, so loops over samples vectorise.
+  const float s = std::min(std::max((rx * dx + ry * dy) * inv_len2, 0.0f), 1.0f);
   const float ex = rx - s * dx, ey = ry - s * dy;
   return ex * ex + ey * ey;
 }
