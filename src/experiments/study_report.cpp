@@ -16,6 +16,7 @@
 #include "terranav/core/error.hpp"
 #include "terranav/core/statistics.hpp"
 #include "terranav/core/text_hash.hpp"
+#include "terranav/core/text_io.hpp"
 #include "terranav/experiments/study.hpp"
 #include "terranav/viz/bar_chart.hpp"
 #include "terranav/viz/colormap.hpp"
@@ -244,9 +245,8 @@ std::vector<double> levelPositions(const std::vector<std::string>& levels, const
                                    viz::LineChartSpec& chart) {
   std::vector<double> x;
   for (const std::string& level : levels) {
-    char* end = nullptr;
-    const double v = std::strtod(level.c_str(), &end);
-    if (level.empty() || end != level.c_str() + level.size() || !std::isfinite(v)) break;
+    double v = 0.0;
+    if (!io::parseNumber(level, v)) break;
     x.push_back(v);
   }
   if (x.size() == levels.size()) {

@@ -109,8 +109,7 @@ class Study {
   Model& model(const Trial& t) {
     std::string key = std::to_string(t.scenario) + "|" + std::to_string(t.method);
     for (const Setting& s : t.levels)
-      if ((!isProtocolKey(s.first) && !isWorldKey(s.first)) || s.first == "robot")
-        key += "|" + s.first + "=" + s.second;
+      if (isPresetKey(s.first) || s.first == "robot") key += "|" + s.first + "=" + s.second;
     std::unique_ptr<Model>& m = models_[key];
     if (!m) m = buildModel(t);
     return *m;
@@ -154,8 +153,7 @@ class Study {
     for (const Setting& s : method.set)
       if (!isProtocolKey(s.first)) setAt(yaml, s.first, s.second);
     for (const Setting& s : t.levels)
-      if (!isProtocolKey(s.first) && !isWorldKey(s.first) && s.first != "sample")
-        setAt(yaml, s.first, s.second);
+      if (isPresetKey(s.first)) setAt(yaml, s.first, s.second);
     const std::string source = spec_.file + " (method " + method.name + ", preset " +
                                fs::path(m->preset_file).filename().string() + ")";
     m->preset = readControllerPreset(ConfigNode(yaml, source), source);

@@ -126,9 +126,8 @@ ScenarioSource readScenarioSource(const ConfigNode& e) {
 
 // A factor level that must be a number.
 double levelNumber(const ConfigNode& factors, const std::string& key, const std::string& level) {
-  char* end = nullptr;
-  const double v = std::strtod(level.c_str(), &end);
-  if (level.empty() || end != level.c_str() + level.size() || !std::isfinite(v))
+  double v = 0.0;
+  if (!io::parseNumber(level, v))
     throwInputError(factors.source(), factors.keyPath(key), "a level must be a number", level);
   return v;
 }
@@ -222,6 +221,10 @@ bool isProtocolKey(const std::string& key) {
 }
 
 bool isWorldKey(const std::string& key) { return key.rfind(kWorldPrefix, 0) == 0; }
+
+bool isPresetKey(const std::string& key) {
+  return !isProtocolKey(key) && !isWorldKey(key) && key != "sample";
+}
 
 std::string worldParameter(const std::string& key) { return key.substr(kWorldPrefix.size()); }
 
@@ -355,7 +358,7 @@ std::vector<StudyScenario> loadScenarios(const Spec& spec, const std::string& so
       TERRANAV_REQUIRE(fs::is_regular_file(path), spec.file, "scenarios", "no such scenario file",
                        path);
       Scenario s = loadScenario(path, context);
-      out.push_back({s.name, s.name, std::move(s), ""});
+      out.push_back({s.name, s.name, std::move(s), "", {}});
       continue;
     }
     // Generated worlds are written beside the results with the robot preset they name.

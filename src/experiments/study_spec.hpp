@@ -74,6 +74,9 @@ inline const std::string kWorldPrefix = "world.";
 bool isWorldKey(const std::string& key);
 /// `<name>` of `world.<name>`.
 std::string worldParameter(const std::string& key);
+/// A key a trial sets in its controller preset (mppi.*, costs.*, terrain.*, robot_overrides.*):
+/// not a protocol key, not a world parameter, not the draw index "sample".
+bool isPresetKey(const std::string& key);
 
 /// A loaded scenario of the study and the group its results are reported under.
 struct StudyScenario {

@@ -65,11 +65,7 @@ double CellScatter::excessVariance(Eigen::Index k) const {
 }
 
 void CellScatter::reset(Eigen::Index k, double z, double var_z) {
-  if (var_z > 0.0) {
-    moments.col(k) << static_cast<float>(1.0 / var_z), 1.0f, static_cast<float>(z), 0.0f, 0.0f;
-  } else {
-    moments.col(k).setZero();
-  }
+  moments.col(k) << static_cast<float>(1.0 / var_z), 1.0f, static_cast<float>(z), 0.0f, 0.0f;
 }
 
 void CellScatter::replace(Eigen::Index k, double z, double var_z, double jump) {
@@ -207,7 +203,7 @@ long ElevationMapper::clearAlongRay(const Eigen::Vector3d& from, const Eigen::Ve
         v = std::min(std::max(v, static_cast<float>(above * above)), cap);
         h = static_cast<float>(z_low);
         raw_.source(sx, sy) = kCleared;
-        raw_.scatter.reset(sx + static_cast<Eigen::Index>(sy) * g.size_x, 0.0, 0.0);
+        raw_.scatter.clear(sx + static_cast<Eigen::Index>(sy) * g.size_x);
         ++cleared;
       }
     }
@@ -372,7 +368,7 @@ long ElevationMapper::fillFootprint(const Eigen::Isometry3d& base_in_map) {
       raw_.hvar_xx(sx, sy) = raw_.hvar_yy(sx, sy) = min_hvar_;
       raw_.hvar_xy(sx, sy) = 0.0f;
       raw_.source(sx, sy) = kFilled;
-      raw_.scatter.reset(sx + static_cast<Eigen::Index>(sy) * g.size_x, 0.0, 0.0);
+      raw_.scatter.clear(sx + static_cast<Eigen::Index>(sy) * g.size_x);
       ++filled;
     }
   return filled;
@@ -452,7 +448,7 @@ bool ElevationMapper::moveTo(const Eigen::Vector2d& center) {
     raw_.hvar_xx(sx, sy) = raw_.hvar_yy(sx, sy) = min_hvar_;
     raw_.hvar_xy(sx, sy) = 0.0f;
     raw_.source(sx, sy) = kUnknown;
-    raw_.scatter.reset(sx + static_cast<Eigen::Index>(sy) * nx, 0.0, 0.0);
+    raw_.scatter.clear(sx + static_cast<Eigen::Index>(sy) * nx);
   };
   // Leaving: window columns [0, cols) when moving towards +x, [nx - cols, nx) towards -x.
   const int cols = std::min(std::abs(shift_x), nx), rows = std::min(std::abs(shift_y), ny);

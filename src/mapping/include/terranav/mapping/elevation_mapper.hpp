@@ -128,9 +128,10 @@ struct CellScatter {
   ///  - (jump / 2)^2: the cell holds two surfaces and its estimate is one of them, the variance
   ///    of an even choice between the two.
   double excessVariance(Eigen::Index k) const;
-  /// Starts cell k afresh (first measurement or cleared): one measurement z of variance
-  /// var_z, or nothing when var_z is 0.
+  /// Starts cell k afresh at its first measurement z of variance var_z.
   void reset(Eigen::Index k, double z, double var_z);
+  /// Forgets everything about cell k (unknown, filled or cleared).
+  void clear(Eigen::Index k) { moments.col(k).setZero(); }
   /// Cell k's estimate jumped by `jump` up to z (variance var_z): the moments restart at z,
   /// the largest jump is kept.
   void replace(Eigen::Index k, double z, double var_z, double jump);
