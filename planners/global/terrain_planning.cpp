@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "terranav/core/error.hpp"
 #include "terranav/costs/terrain_cost_model.hpp"
 
 namespace terranav {
@@ -18,6 +19,21 @@ TerrainPlanningContext::TerrainPlanningContext(ElevationMap elevation, const Ter
       const Eigen::Vector2d c = map().geometry().cellCenter({ix, iy});
       if (costModel().stateCost(c.x(), c.y()).collision) eval_grid_.free(ix, iy) = 0;
     }
+}
+
+TerrainPlanningContext::TerrainPlanningContext(ElevationMap elevation, const TerrainSetup& setup,
+                                               const MaskLayer& unseen, double unseen_cost_per_m)
+    : TerrainPlanningContext(std::move(elevation), setup) {
+  TERRANAV_REQUIRE(std::isfinite(unseen_cost_per_m) && unseen_cost_per_m >= 0.0, "planning",
+                   "unseen_cost_per_m", "must be finite and >= 0", toText(unseen_cost_per_m));
+  TERRANAV_REQUIRE(unseen.rows() == map().sizeX() && unseen.cols() == map().sizeY(), "planning",
+                   "unseen", "must match the map's size",
+                   toText(unseen.rows()) + " x " + toText(unseen.cols()));
+  const float extra = static_cast<float>(unseen_cost_per_m);
+  for (CostGrid* grid : {&search_grid_, &eval_grid_})
+    for (int iy = 0; iy < map().sizeY(); ++iy)
+      for (int ix = 0; ix < map().sizeX(); ++ix)
+        if (unseen(ix, iy)) grid->cost_per_m(ix, iy) += extra;
 }
 
 TerrainPlanningContext::~TerrainPlanningContext() = default;

@@ -44,6 +44,10 @@ void addNavigateCommand(CLI::App& app) {
   cmd->add_option("--time-limit", o->time_limit_s,
                   "Simulated seconds before a timeout (0: 3 s per metre of the route + 60 s)")
       ->capture_default_str();
+  cmd->add_option("--unseen-cost", o->unseen_cost_per_m,
+                  "The global planner's extra cost per metre through cells the live map does not "
+                  "know yet (flat known ground costs 1 per metre; 0: unseen ground as if flat)")
+      ->capture_default_str();
   cmd->add_option("--output,-o", o->output,
                   "PNG figure (default: navigate_<name>_<task_N|route>.png)");
   cmd->add_option("--csv", o->csv,

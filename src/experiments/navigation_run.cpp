@@ -141,6 +141,8 @@ void runNavigation(const NavigationRunOptions& o, std::ostream& out) {
   options.planner = o.planner;
   options.seed = o.seed;
   options.time_limit_s = o.time_limit_s;
+  options.unseen_cost_per_m = o.unseen_cost_per_m;
+  options.validate("navigate --unseen-cost");
   if (o.odometry == "drifting") options.mapping.odometry = OdometryParams::drifting();
   const auto controller = makeLocalController(o, preset, setup);
 

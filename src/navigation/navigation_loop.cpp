@@ -29,6 +29,13 @@ void NavigationOptions::validate(const std::string& source) const {
                        start_search_radius_m <= 10.0,
                    source, "start_search_radius_m", "must be in [0, 10] m",
                    toText(start_search_radius_m));
+  TERRANAV_REQUIRE(std::isfinite(goal_search_radius_m) && goal_search_radius_m >= 0.0 &&
+                       goal_search_radius_m <= 10.0,
+                   source, "goal_search_radius_m", "must be in [0, 10] m",
+                   toText(goal_search_radius_m));
+  TERRANAV_REQUIRE(
+      std::isfinite(unseen_cost_per_m) && unseen_cost_per_m >= 0.0 && unseen_cost_per_m <= 1e6,
+      source, "unseen_cost_per_m", "must be in [0, 1e6]", toText(unseen_cost_per_m));
   positive(stuck_min_progress_m, "stuck_min_progress_m");
   positive(backup_distance_m, "backup_distance_m");
   positive(backup_speed_mps, "backup_speed_mps");
@@ -92,16 +99,32 @@ ElevationMap inpaintUnknown(const ElevationMap& map) {
     out.elevation().setZero();
     return out;
   }
+  // Continuation never leaves the heights the map has seen.
+  double lo = INFINITY, hi = -INFINITY;
+  for (int iy = 0; iy < ny; ++iy)
+    for (int ix = 0; ix < nx; ++ix)
+      if (map.isKnown(ix, iy)) {
+        lo = std::min(lo, static_cast<double>(map.at(ix, iy)));
+        hi = std::max(hi, static_cast<double>(map.at(ix, iy)));
+      }
   while (!ring.empty()) {
-    // Every cell of a ring takes the mean of the cells known before the ring (order-free).
+    // Every cell of a ring takes the mean, over its neighbours filled before the ring, of the
+    // line through the neighbour and the cell beyond it continued by one cell (the neighbour's
+    // own height where there is no cell beyond): order-free, and a slope runs on into the
+    // unknown instead of levelling off, so an unseen stretch of ramp keeps rising and meets the
+    // ground beside it in a step, not in a smooth fake slope.
     std::vector<float> values(ring.size());
     for (std::size_t i = 0; i < ring.size(); ++i) {
       double sum = 0.0;
       int n = 0;
       neighbours(ring[i].ix, ring[i].iy, [&](int x, int y) {
-        if (out.isKnown(x, y)) sum += out.at(x, y), ++n;
+        if (!out.isKnown(x, y)) return;
+        const int x2 = 2 * x - ring[i].ix, y2 = 2 * y - ring[i].iy;
+        const bool line = x2 >= 0 && y2 >= 0 && x2 < nx && y2 < ny && out.isKnown(x2, y2);
+        sum += line ? 2.0 * out.at(x, y) - out.at(x2, y2) : out.at(x, y);
+        ++n;
       });
-      values[i] = static_cast<float>(sum / std::max(n, 1));
+      values[i] = static_cast<float>(std::clamp(sum / std::max(n, 1), lo, hi));
     }
     next.clear();
     for (std::size_t i = 0; i < ring.size(); ++i) out.at(ring[i].ix, ring[i].iy) = values[i];
@@ -208,24 +231,33 @@ void Loop::plan(NavigationUpdate& update, const ElevationMap& live) {
     return;
   }
   const auto t0 = Clock::now();
-  const TerrainPlanningContext context(inpaintUnknown(live), world_.planning);
+  MaskLayer unseen(live.sizeX(), live.sizeY());
+  for (int iy = 0; iy < live.sizeY(); ++iy)
+    for (int ix = 0; ix < live.sizeX(); ++ix) unseen(ix, iy) = live.isKnown(ix, iy) ? 0 : 1;
+  const TerrainPlanningContext context(inpaintUnknown(live), world_.planning, unseen,
+                                       options_.unseen_cost_per_m);
   PlanRequest request;
   request.planner = options_.planner;
   request.start = pose;
   request.goal = target();
   request.time_limit_s = options_.planner_time_limit_s;
   PlanResult r = planPath(context, request);
-  // A robot pressed against an edge stands where no pose is valid for the planner: plan from the
-  // nearest valid pose around it (rings of 0.1 m up to start_search_radius_m) and go there first.
-  for (double radius = 0.1;
-       r.status == PlanStatus::kInvalidStart && radius <= options_.start_search_radius_m + 1e-9;
-       radius += 0.1)
-    for (int k = 0; k < 8 && r.status == PlanStatus::kInvalidStart; ++k) {
-      request.start = {pose.x + radius * std::cos(k * M_PI / 4),
-                       pose.y + radius * std::sin(k * M_PI / 4), pose.yaw};
-      r = planPath(context, request);
-      if (isSolved(r.status)) r.path.insert(r.path.begin(), pose);
-    }
+  // A robot pressed against an edge stands where no pose is valid for the planner, and a
+  // waypoint on an edge of the live map may be invalid there too: plan from (to) the nearest
+  // valid pose around it (rings of 0.1 m up to the search radius).
+  const auto search = [&](PlanStatus invalid, double max_radius, Pose2& moved, const Pose2& at) {
+    for (double radius = 0.1; r.status == invalid && radius <= max_radius + 1e-9; radius += 0.1)
+      for (int k = 0; k < 8 && r.status == invalid; ++k) {
+        moved = {at.x + radius * std::cos(k * M_PI / 4), at.y + radius * std::sin(k * M_PI / 4),
+                 at.yaw};
+        r = planPath(context, request);
+      }
+  };
+  search(PlanStatus::kInvalidStart, options_.start_search_radius_m, request.start, pose);
+  if (isSolved(r.status) && distance(request.start, pose) > 0.0)
+    r.path.insert(r.path.begin(), pose);
+  search(PlanStatus::kInvalidGoal, options_.goal_search_radius_m, request.goal, target());
+  if (isSolved(r.status) && distance(request.goal, target()) > 0.0) r.path.push_back(target());
   update.planned = true;
   update.plan = r.status;
   if (isSolved(r.status) && r.path.size() >= 2) {

@@ -168,6 +168,22 @@ TEST(NavigationLoop, InpaintingFillsUnknownCellsFromKnownNeighbours) {
   EXPECT_EQ(inpaintUnknown(ElevationMap(g, Eigen::MatrixXf::Constant(5, 1, nan))).knownCount(), 5);
 }
 
+TEST(NavigationLoop, InpaintingContinuesSlopesWithinTheKnownHeights) {
+  GridGeometry g;
+  g.resolution = 1.0;
+  g.size_x = 6;
+  g.size_y = 1;
+  const float nan = std::nanf("");
+  Eigen::MatrixXf h(6, 1);
+  h << 0.0f, 1.0f, 2.0f, nan, nan, 5.0f;  // a ramp, a gap, a higher cell
+  ElevationMap filled = inpaintUnknown(ElevationMap(g, h));
+  EXPECT_FLOAT_EQ(filled.at(3, 0), 3.0f);  // the ramp runs on
+  EXPECT_FLOAT_EQ(filled.at(4, 0), 5.0f);  // the far side's edge cell: its own height
+  h << 0.0f, 1.0f, 2.0f, nan, nan, nan;
+  filled = inpaintUnknown(ElevationMap(g, h));
+  for (int ix = 3; ix < 6; ++ix) EXPECT_FLOAT_EQ(filled.at(ix, 0), 2.0f) << ix;  // clamped
+}
+
 TEST(NavigationLoop, RejectsBadOptionsAndGoalsByName) {
   NavigationOptions o;
   o.control_dt_s = 0.0;

@@ -224,6 +224,40 @@ TEST(TerrainTrrt, SolvesTheAuthorsMap2) {
   EXPECT_EQ(solved, 5);
 }
 
+// A live map's unseen cells, filled for planning, cost extra per metre: a 1.6 m unseen band
+// across a 4 m map is crossed when it is free to cross and skirted when crossing costs more
+// than the way round it.
+TEST(UnseenCells, CostExtraPerMetreSoTheKnownWayRoundWins) {
+  GridGeometry g;
+  g.resolution = 0.05;
+  g.size_x = 80;
+  g.size_y = 80;
+  MaskLayer unseen = MaskLayer::Zero(80, 80);
+  for (int iy = 0; iy < 64; ++iy)  // open only along the top 0.8 m
+    for (int ix = 32; ix < 48; ++ix) unseen(ix, iy) = 1;
+  PlanRequest r;
+  r.planner = "thetastar";
+  r.start = {0.5, 1.0, 0.0};
+  r.goal = {3.5, 1.0, 0.0};
+  const auto plan = [&](double extra) {
+    const TerrainPlanningContext ctx(ElevationMap(g, Eigen::MatrixXf::Zero(80, 80)), TerrainSetup{},
+                                     unseen, extra);
+    const PlanResult p = planPath(ctx, r);
+    EXPECT_EQ(p.status, PlanStatus::kSolved);
+    double top = 0.0;
+    for (const Pose2& q : p.path) top = std::max(top, q.y);
+    return top;
+  };
+  EXPECT_LT(plan(0.0), 1.05);  // straight across
+  EXPECT_GT(plan(5.0), 3.15);  // round the band's open end
+  EXPECT_THROW(TerrainPlanningContext(ElevationMap(g, Eigen::MatrixXf::Zero(80, 80)),
+                                      TerrainSetup{}, unseen, -1.0),
+               InputError);
+  EXPECT_THROW(TerrainPlanningContext(ElevationMap(g, Eigen::MatrixXf::Zero(80, 80)),
+                                      TerrainSetup{}, MaskLayer::Zero(4, 4), 1.0),
+               InputError);
+}
+
 INSTANTIATE_TEST_SUITE_P(AllRegistered, PlannerContract, ::testing::ValuesIn(plannerNames()),
                          [](const ::testing::TestParamInfo<std::string>& param_info) {
                            return param_info.param;

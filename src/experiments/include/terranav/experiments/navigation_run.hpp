@@ -9,6 +9,8 @@
 #include <iosfwd>
 #include <string>
 
+#include "terranav/navigation/navigation_loop.hpp"
+
 namespace terranav {
 
 /// What to run and where to write it.
@@ -27,10 +29,12 @@ struct NavigationRunOptions {
   bool route = false;              ///< the scenario's route, waypoint after waypoint
   std::uint64_t seed = 1;
   double time_limit_s = 0.0;  ///< 0: automatic
-  std::string output;         ///< figure; empty: navigate_<name>_<task N|route>.png
-  std::string csv;            ///< trajectory CSV (x,y,yaw); siblings <stem>_updates.csv, ...
-  std::string map_output;     ///< final live map (.asc, .xml, .png, .tif); empty: none
-  std::string frames_dir;     ///< one PNG per update; empty: none
+  /// The planner's extra cost per metre through unseen cells (NavigationOptions)
+  double unseen_cost_per_m = NavigationOptions{}.unseen_cost_per_m;
+  std::string output;      ///< figure; empty: navigate_<name>_<task N|route>.png
+  std::string csv;         ///< trajectory CSV (x,y,yaw); siblings <stem>_updates.csv, ...
+  std::string map_output;  ///< final live map (.asc, .xml, .png, .tif); empty: none
+  std::string frames_dir;  ///< one PNG per update; empty: none
 };
 
 /// Runs it, prints one progress line per update and the outcome on `out`, writes the files.

@@ -12,9 +12,10 @@
 // drives only where the camera has looked; unseen ground beyond a drop is not assumed flat);
 // DWA's binary map blocks unknown cells, and its Sock test of a known cell uses the known
 // neighbours only, so the seen area is eroded once, by DWA's own radius and inflation. For the
-// global planner they are filled from the known cells around them (inpaintUnknown), so it plans
-// optimistically through unexplored ground and the next update corrects the path where the map
-// shows otherwise.
+// global planner they are filled from the known cells around them, surfaces continued linearly
+// (inpaintUnknown), and cost unseen_cost_per_m more per metre, so it plans optimistically through
+// unexplored ground where no known way is about as cheap, and the next update corrects the path
+// where the map shows otherwise.
 
 #include <cstdint>
 #include <functional>
@@ -61,6 +62,14 @@ struct NavigationOptions {
   /// When the robot's own pose is invalid for the planner (pressed against an edge), plan from
   /// the nearest valid pose within this radius (rings of 0.1 m, eight directions); 0: do not.
   double start_search_radius_m = 0.3;
+  /// The same for a waypoint whose pose is invalid on the live map (on an edge, or in a cell
+  /// seen only from one side): plan to the nearest valid pose within this radius, then on to
+  /// the waypoint; 0: do not.
+  double goal_search_radius_m = 0.3;
+  /// Extra planning cost per metre through cells the live map does not know yet (the flat
+  /// ground costs 1 per metre): the planner prefers a known way unless the unexplored one is
+  /// this much cheaper. 0 plans through unknown ground as if it were known and flat.
+  double unseen_cost_per_m = 2.0;
   double reference_length_m = 3.0;  ///< the part of the path ahead handed to the controller
   int stuck_window_steps = 300;     ///< no progress of stuck_min_progress_m within this: stuck
   double stuck_min_progress_m = 0.1;
@@ -151,9 +160,11 @@ NavigationResult navigate(const NavigationWorld& world, const Pose2& start, cons
                           LocalController& controller, const NavigationOptions& options,
                           const std::function<void(const NavigationSnapshot&)>& on_update = {});
 
-/// The map with every unknown cell filled, ring by ring from the known cells inwards, by the mean
-/// of its already filled 8-neighbours (an optimistic guess for planning through unexplored
-/// ground). A map without known cells is returned filled with 0.
+/// The map with every unknown cell filled, ring by ring from the known cells inwards: each cell
+/// takes the mean over its already filled 8-neighbours of the surface continued linearly through
+/// the neighbour (2 h(n) - h(beyond n), or h(n) alone at an edge), clamped to the known heights
+/// (an optimistic guess for planning through unexplored ground that keeps slopes sloping). A map
+/// without known cells is returned filled with 0.
 ElevationMap inpaintUnknown(const ElevationMap& map);
 
 }  // namespace terranav

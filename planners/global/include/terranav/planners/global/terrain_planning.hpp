@@ -31,6 +31,11 @@ class TerrainPlanningContext {
  public:
   /// Builds the terrain model and the grids. Throws InputError for invalid parameters.
   TerrainPlanningContext(ElevationMap map, const TerrainSetup& setup);
+  /// The same on a partially known map: `map` is a filled copy (inpaintUnknown) and `unseen`
+  /// marks the cells that were unknown; each costs `unseen_cost_per_m` more per metre, so a path
+  /// through unexplored ground must be that much shorter than one over known ground.
+  TerrainPlanningContext(ElevationMap map, const TerrainSetup& setup, const MaskLayer& unseen,
+                         double unseen_cost_per_m);
   ~TerrainPlanningContext();
   TerrainPlanningContext(const TerrainPlanningContext&) = delete;
   TerrainPlanningContext& operator=(const TerrainPlanningContext&) = delete;
