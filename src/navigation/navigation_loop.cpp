@@ -100,13 +100,7 @@ ElevationMap inpaintUnknown(const ElevationMap& map) {
     return out;
   }
   // Continuation never leaves the heights the map has seen.
-  double lo = INFINITY, hi = -INFINITY;
-  for (int iy = 0; iy < ny; ++iy)
-    for (int ix = 0; ix < nx; ++ix)
-      if (map.isKnown(ix, iy)) {
-        lo = std::min(lo, static_cast<double>(map.at(ix, iy)));
-        hi = std::max(hi, static_cast<double>(map.at(ix, iy)));
-      }
+  const auto [lo, hi] = *map.heightRange();
   while (!ring.empty()) {
     // Every cell of a ring takes the mean, over its neighbours filled before the ring, of the
     // line through the neighbour and the cell beyond it continued by one cell (the neighbour's
@@ -124,7 +118,7 @@ ElevationMap inpaintUnknown(const ElevationMap& map) {
         sum += line ? 2.0 * out.at(x, y) - out.at(x2, y2) : out.at(x, y);
         ++n;
       });
-      values[i] = static_cast<float>(std::clamp(sum / std::max(n, 1), lo, hi));
+      values[i] = std::clamp(static_cast<float>(sum / std::max(n, 1)), lo, hi);
     }
     next.clear();
     for (std::size_t i = 0; i < ring.size(); ++i) out.at(ring[i].ix, ring[i].iy) = values[i];
@@ -231,9 +225,7 @@ void Loop::plan(NavigationUpdate& update, const ElevationMap& live) {
     return;
   }
   const auto t0 = Clock::now();
-  MaskLayer unseen(live.sizeX(), live.sizeY());
-  for (int iy = 0; iy < live.sizeY(); ++iy)
-    for (int ix = 0; ix < live.sizeX(); ++ix) unseen(ix, iy) = live.isKnown(ix, iy) ? 0 : 1;
+  const MaskLayer unseen = live.elevation().array().isNaN().cast<std::uint8_t>();
   const TerrainPlanningContext context(inpaintUnknown(live), world_.planning, unseen,
                                        options_.unseen_cost_per_m);
   PlanRequest request;
@@ -254,10 +246,11 @@ void Loop::plan(NavigationUpdate& update, const ElevationMap& live) {
       }
   };
   search(PlanStatus::kInvalidStart, options_.start_search_radius_m, request.start, pose);
-  if (isSolved(r.status) && distance(request.start, pose) > 0.0)
-    r.path.insert(r.path.begin(), pose);
   search(PlanStatus::kInvalidGoal, options_.goal_search_radius_m, request.goal, target());
-  if (isSolved(r.status) && distance(request.goal, target()) > 0.0) r.path.push_back(target());
+  if (isSolved(r.status)) {  // from the robot, to the waypoint
+    if (distance(request.start, pose) > 0.0) r.path.insert(r.path.begin(), pose);
+    if (distance(request.goal, target()) > 0.0) r.path.push_back(target());
+  }
   update.planned = true;
   update.plan = r.status;
   if (isSolved(r.status) && r.path.size() >= 2) {
