@@ -97,8 +97,9 @@ std::string reading(const PhysicsResults& r) {
        << "to " << num(hf) << " (" << num(hf - limit) << "). ";
   }
   if (!md.str().empty())
-    md << "The robot and solver are the same in both; only the ground's contacts differ "
-          "(Bullet builds a heightfield's contacts one convex-triangle pair at a time).\n";
+    md << "The robot and solver are the same in both; only the ground's contacts differ (on "
+          "the heightfield, the wheels' rim-edge contacts of `wheel_ground_contact.hpp`; on the "
+          "box, Bullet's cylinder-box contacts).\n";
   return md.str();
 }
 

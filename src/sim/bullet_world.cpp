@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
 #include <btBulletDynamicsCommon.h>
 
 #include "terranav/core/error.hpp"
+#include "terranav/sim/wheel_ground_contact.hpp"
+#include "wheel_ground_algorithm.hpp"
 
 namespace terranav {
 namespace {
@@ -75,6 +78,7 @@ struct BulletWorld::Impl {
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
 
   ElevationMap terrain;  // the heightfield's samples (unknown cells filled), also for the tilt
+  WheelGroundCollision wheel_ground{terrain};  // the wheels' contacts with the heightfield
   std::unique_ptr<btHeightfieldTerrainShape> terrain_shape;
   std::unique_ptr<btBoxShape> chassis_shape;
   std::unique_ptr<btCylinderShape> wheel_shape;
@@ -101,8 +105,10 @@ struct BulletWorld::Impl {
 
   void addTerrain(const ElevationMap& map, float lowest, float highest);
   void addSolid(const SolidBox& solid, std::size_t index);
-  void addRobot(const ElevationMap& map, const RobotParams& robot, const Pose2& start,
-                double cell_ground);
+  void addRobot(const ElevationMap& map, const std::vector<SolidBox>& solids,
+                const RobotParams& robot, const Pose2& start, double cell_ground);
+  double wheelClearance(const Eigen::Isometry3d& base, const RobotParams& robot,
+                        const std::vector<SolidBox>& solids) const;
 
   ~Impl() {
     for (auto& h : hinges) world.removeConstraint(h.get());
@@ -142,8 +148,36 @@ void BulletWorld::Impl::addSolid(const SolidBox& solid, std::size_t index) {
           toBt(Eigen::Isometry3d(Eigen::Translation3d(0.5 * (lo + hi)))));
 }
 
-void BulletWorld::Impl::addRobot(const ElevationMap& map, const RobotParams& robot,
-                                 const Pose2& start, double cell_ground) {
+// Smallest height of the robot's wheel edges above the heightfield (along its normal) and above
+// the tops of the solids under them, for a robot whose wheels' contact plane is `base`.
+double BulletWorld::Impl::wheelClearance(const Eigen::Isometry3d& base, const RobotParams& robot,
+                                         const std::vector<SolidBox>& solids) const {
+  double clearance = std::numeric_limits<double>::infinity();
+  WheelGeometry wheel;
+  wheel.radius_m = params.wheel_radius_m;
+  wheel.width_m = params.wheel_width_m;
+  wheel.axle = base.linear().col(1);
+  Eigen::Vector3d down = -Eigen::Vector3d::UnitZ();
+  down = (down - down.dot(wheel.axle) * wheel.axle).normalized();
+  for (int k = 0; k < 4; ++k) {
+    const double x = (k < 2 ? 0.5 : -0.5) * robot.wheel_base_m;
+    const double y = (k % 2 == 0 ? 0.5 : -0.5) * robot.track_width_m;
+    wheel.centre = base * Eigen::Vector3d(x, y, wheel.radius_m);
+    for (const WheelGroundContact& c : wheelGroundContacts(terrain, wheel))
+      if (c.valid) clearance = std::min(clearance, c.distance_m);
+    for (const double side : {-0.5, 0.5}) {
+      const Eigen::Vector3d lowest =
+          wheel.centre + side * wheel.width_m * wheel.axle + wheel.radius_m * down;
+      for (const SolidBox& solid : solids)
+        if (solid.footprint.contains(lowest.head<2>()) && lowest.z() > solid.bottom_m)
+          clearance = std::min(clearance, lowest.z() - solid.top_m);
+    }
+  }
+  return std::isfinite(clearance) ? clearance : 0.0;
+}
+
+void BulletWorld::Impl::addRobot(const ElevationMap& map, const std::vector<SolidBox>& solids,
+                                 const RobotParams& robot, const Pose2& start, double cell_ground) {
   // Chassis box with its underside clearance_m above the wheels' contact plane; wheels at the
   // corners of the wheel_base x track_width rectangle, axles along the chassis' y axis.
   const double r = params.wheel_radius_m;
@@ -166,7 +200,10 @@ void BulletWorld::Impl::addRobot(const ElevationMap& map, const RobotParams& rob
   const double ground_z = map.heightAt(start.position()).value_or(cell_ground);
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   base.linear() = axes;
-  base.translation() = Eigen::Vector3d(start.x, start.y, ground_z) + 0.002 * up;
+  base.translation() = Eigen::Vector3d(start.x, start.y, ground_z);
+  // Resting, not dropped: the lowest wheel edge touches the ground or a solid's top. (A drop
+  // of even 2 mm lands with a kick that tips a robot on a slope below its static limit.)
+  base.translation() -= wheelClearance(base, robot, solids) * up;
   chassis = addBody(params.chassis_mass_kg, chassis_shape.get(),
                     toBt(base * Eigen::Translation3d(0, 0, chassis_z)));
   for (int k = 0; k < 4; ++k) {
@@ -199,11 +236,12 @@ BulletWorld::BulletWorld(const ElevationMap& terrain, const std::vector<SolidBox
   Impl& w = *impl_;
   w.params = params;
   w.track_width_m = robot.track_width_m;
+  w.wheel_ground.registerWith(w.dispatcher);
   w.world.setGravity(btVector3(0, 0, btScalar(-9.81)));
   w.world.getSolverInfo().m_numIterations = params.solver_iterations;
   w.addTerrain(terrain, range->first, range->second);
   for (std::size_t i = 0; i < solids.size(); ++i) w.addSolid(solids[i], i);
-  w.addRobot(terrain, robot, start, *ground);
+  w.addRobot(terrain, solids, robot, start, *ground);
 }
 
 BulletWorld::~BulletWorld() = default;

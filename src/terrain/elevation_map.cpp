@@ -44,6 +44,11 @@ void ElevationMap::setOrigin(const Eigen::Vector2d& origin) {
 }
 
 std::optional<double> ElevationMap::heightAt(const Eigen::Vector2d& p) const {
+  const auto s = surfaceAt(p);
+  return s ? std::optional<double>(s->height) : std::nullopt;
+}
+
+std::optional<ElevationMap::SurfaceSample> ElevationMap::surfaceAt(const Eigen::Vector2d& p) const {
   if (!geometry_.contains(p)) return std::nullopt;
   // Continuous index relative to cell centres, clamped to the outermost centres.
   const double fx = std::clamp((p.x() - geometry_.origin.x()) / geometry_.resolution - 0.5, 0.0,
@@ -59,7 +64,12 @@ std::optional<double> ElevationMap::heightAt(const Eigen::Vector2d& p) const {
   const double z00 = elevation_(x0, y0), z10 = elevation_(x1, y0);
   const double z01 = elevation_(x0, y1), z11 = elevation_(x1, y1);
   if (std::isnan(z00) || std::isnan(z10) || std::isnan(z01) || std::isnan(z11)) return std::nullopt;
-  return (1 - ty) * ((1 - tx) * z00 + tx * z10) + ty * ((1 - tx) * z01 + tx * z11);
+  SurfaceSample s;
+  s.height = (1 - ty) * ((1 - tx) * z00 + tx * z10) + ty * ((1 - tx) * z01 + tx * z11);
+  const double r = geometry_.resolution;
+  s.gradient.x() = x1 > x0 ? ((1 - ty) * (z10 - z00) + ty * (z11 - z01)) / r : 0.0;
+  s.gradient.y() = y1 > y0 ? ((1 - tx) * (z01 - z00) + tx * (z11 - z10)) / r : 0.0;
+  return s;
 }
 
 std::optional<double> ElevationMap::cellHeightAt(const Eigen::Vector2d& p) const {

@@ -75,5 +75,21 @@ TEST(PhysicsBench, AnalyticLimitsAtTheModelsCentreOfMass) {
   EXPECT_NEAR(analyticLimits(robot, across, 0.0).friction_rad, std::atan(0.25), 1e-12);
 }
 
+// Bullet against the analytic static limit on a heightfield plane: the braked robot stands
+// 0.03 rad below it and tips 0.03 rad above it, nose downhill and sideways.
+TEST(PhysicsBench, OnAHeightfieldTheBrakedRobotTipsWithin3CentiradiansOfItsStaticLimit) {
+  const RobotParams robot = simRobot();
+  for (const Facing facing : {Facing::kDownhill, Facing::kAcross}) {
+    SweepSpec spec;
+    spec.facing = facing;
+    const double limit = analyticLimits(robot, spec, 0.0).geometric_rad;
+    const RampRun below = runRamp(robot, spec, limit - 0.03);
+    EXPECT_FALSE(below.failed) << toString(facing) << ": " << below.failure;
+    const RampRun above = runRamp(robot, spec, limit + 0.03);
+    EXPECT_TRUE(above.failed) << toString(facing);
+    EXPECT_EQ(above.failure, "tipped") << toString(facing);
+  }
+}
+
 }  // namespace
 }  // namespace terranav::physics

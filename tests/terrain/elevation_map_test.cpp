@@ -32,6 +32,21 @@ TEST(ElevationMap, BilinearIsExactOnAPlane) {
   EXPECT_FALSE(map.heightAt({5.0, 0.0}).has_value());
 }
 
+TEST(ElevationMap, TheSurfacesGradientIsThePlanesAndZeroAlongAClampedBorder) {
+  const auto map = tiltedPlane(0.3, -0.2);
+  const auto inside = map.surfaceAt({0.03, 0.07});
+  ASSERT_TRUE(inside.has_value());
+  EXPECT_NEAR(inside->height, *map.heightAt({0.03, 0.07}), 1e-12);
+  EXPECT_NEAR(inside->gradient.x(), 0.3, 1e-5);
+  EXPECT_NEAR(inside->gradient.y(), -0.2, 1e-5);
+  // Beyond the outermost row of centres (y > 0.45) the height is clamped: no slope along y.
+  const auto border = map.surfaceAt({0.03, 0.48});
+  ASSERT_TRUE(border.has_value());
+  EXPECT_NEAR(border->gradient.x(), 0.3, 1e-5);
+  EXPECT_EQ(border->gradient.y(), 0.0);
+  EXPECT_FALSE(map.surfaceAt({5.0, 0.0}).has_value());
+}
+
 TEST(ElevationMap, UnknownCellsAreReported) {
   auto map = tiltedPlane(0.0, 0.0);
   map.at(10, 5) = NAN;

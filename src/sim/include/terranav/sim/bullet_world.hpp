@@ -2,10 +2,13 @@
 // Rigid-body simulation of the four-wheel differential-drive robot on a terrain, in Bullet: the
 // elevation map as a btHeightfieldTerrainShape, the chassis a box, the wheels cylinders on hinge
 // motors with a torque limit, a fixed step of 1/240 s and 50 solver iterations, a fresh world per
-// BulletWorld. Static boxes give bricks, ledges and platforms their vertical walls (the
-// heightfield alone would make each a ramp one cell wide). It confirms the analytic tip-over margin
-// (tip_over.hpp) and drives the robot with the same (v, w) commands as the kinematic simulator.
-// Bullet types stay in bullet_world.cpp.
+// BulletWorld. The wheels touch the heightfield at their rim edges (wheel_ground_contact.hpp),
+// not through Bullet's triangle contacts, whose points behind the axle or with tilted normals
+// made the robot tip 0.07-0.17 rad before its static limit. The robot starts resting on the
+// ground, its lowest wheel edge touching it. Static boxes give bricks, ledges and platforms their
+// vertical walls (the heightfield alone would make each a ramp one cell wide). It confirms the
+// analytic tip-over margin (tip_over.hpp) and drives the robot with the same (v, w) commands as the
+// kinematic simulator. Bullet types stay in the .cpp files.
 
 #include <cmath>
 #include <memory>

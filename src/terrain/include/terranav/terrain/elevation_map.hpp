@@ -45,6 +45,13 @@ class ElevationMap {
   /// Bilinear height between cell centres; nullopt when the point is off the map or any of the
   /// cells it interpolates is unknown. Near the border it clamps to the outermost centres.
   std::optional<double> heightAt(const Eigen::Vector2d& p) const;
+  /// The same bilinear surface with its gradient (dz/dx, dz/dy) at p; along an axis clamped to
+  /// one row of centres the gradient is 0.
+  struct SurfaceSample {
+    double height = 0.0;
+    Eigen::Vector2d gradient = Eigen::Vector2d::Zero();
+  };
+  std::optional<SurfaceSample> surfaceAt(const Eigen::Vector2d& p) const;
   /// Height of the cell containing p (nearest lookup); nullopt off the map or unknown.
   std::optional<double> cellHeightAt(const Eigen::Vector2d& p) const;
 
