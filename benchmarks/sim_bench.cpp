@@ -98,16 +98,15 @@ double analyticTipSlope(const RobotParams& robot, const Eigen::Vector2d& uphill)
 
 void printTipOverTable() {
   const RobotParams robot;
-  // The Bullet model's own centre of mass: chassis box centre and wheel axles, by mass.
+  // The Bullet model: its own centre of mass, and sideways it rests on the wheels' outer rims.
   const BulletRobotParams b;
   RobotParams model = robot;
-  model.com_height_m = (b.chassis_mass_kg * (robot.clearance_m + 0.5 * robot.height_m) +
-                        4 * b.wheel_mass_kg * b.wheel_radius_m) /
-                       (b.chassis_mass_kg + 4 * b.wheel_mass_kg);
+  model.com_height_m = modelComHeight(robot, b);
+  model.track_width_m = robot.track_width_m + b.wheel_width_m;
   std::printf(
       "\nTip-over: steepest slope the robot stands on (brakes on, 2 s), and where the\n"
       "analytic static margin reaches zero for the configured centre of mass (%.3f m) and\n"
-      "for the Bullet model's (%.3f m)\n",
+      "for the Bullet model's (%.3f m; sideways, support at the wheels' outer rims)\n",
       robot.com_height_m, model.com_height_m);
   std::printf("  %-24s %-12s %-12s %s\n", "direction", "analytic", "model COM", "Bullet");
   const struct {
