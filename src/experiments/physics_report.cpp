@@ -32,14 +32,13 @@ struct Predicted {
 };
 
 // Tipping with the run's acceleration in every direction (speeding up tips backwards, braking
-// forwards). Friction: braking facing downhill needs the traction for the deceleration too; uphill
-// and across, too little traction only slows the start, so the run fails where the robot cannot
-// hold the slope at all, atan(mu).
+// forwards). Friction: braking facing downhill, the robot slides once the braking overruns the
+// stop by the slid rule's distance (braking_slide_rad); uphill and across, too little traction
+// only slows the start, so the run fails where the robot cannot hold the slope at all, atan(mu).
 Predicted predicted(const RobotParams& robot, const SweepSpec& spec) {
   const AnalyticLimits a =
       analyticLimits(robot, spec, spec.speed_mps > 0 ? robot.max_v_acc_mps2 : 0.0);
-  const double friction =
-      spec.facing == Facing::kDownhill ? a.friction_with_acceleration_rad : a.friction_rad;
+  const double friction = std::isfinite(a.braking_slide_rad) ? a.braking_slide_rad : a.friction_rad;
   return a.with_acceleration_rad <= friction ? Predicted{"tip", a.with_acceleration_rad}
                                              : Predicted{"slide", friction};
 }
@@ -232,7 +231,9 @@ std::string writePhysicsReport(const PhysicsResults& r, const PhysicsBenchOption
      << (o.quick ? "0.02" : "0.002")
      << " rad. Analytic tip-over: the force angle "
         "(`terranav/robot/stability.hpp`) reaches 0 at rest and with the run's acceleration "
-        "and braking; friction: the slope where the tangential force needs more than mu.\n\n"
+        "and braking; friction: the slope where the tangential force needs more than mu (braking "
+        "facing downhill, where the braking distance beyond the stop, v^2/2 (1/a_f - 1/a) with "
+        "a_f = g (mu cos s - sin s), reaches the slid rule's 3 cm).\n\n"
      << sweepTable(r) << "\n"
      << reading(r) << "\n## Step height\n\nThe highest step the robot drives up at 0.3 m/s "
      << "from flat ground (a static box, bisection): " << num(r.step.pass_rad, 4) << " m passed, "

@@ -3,6 +3,7 @@
 // critical-angle search, the analytic limits beside them, and the paper's claims on sim_world.
 // Private to the layer.
 
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -78,6 +79,10 @@ struct AnalyticLimits {
   double with_acceleration_rad = 0.0;  ///< force angle with the run's acceleration and braking
   double friction_rad = 0.0;           ///< atan(mu)
   double friction_with_acceleration_rad = 0.0;  ///< traction for the acceleration too
+  /// Facing downhill and braking: past the traction limit the robot still stops, only later.
+  /// The slope where the extra braking distance v^2/2 (1/a_f - 1/a), a_f = g (mu cos s - sin s),
+  /// reaches the slid rule's distance (EventThresholds::slide_distance_m); NaN otherwise.
+  double braking_slide_rad = NAN;
 };
 
 /// The limits for a sweep; `acceleration_mps2` is the robot's speed-up and braking (0 standing).

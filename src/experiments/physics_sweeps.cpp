@@ -238,6 +238,17 @@ AnalyticLimits analyticLimits(const RobotParams& robot, const SweepSpec& spec,
     return mu - worst;
   };
   a.friction_with_acceleration_rad = bisect(traction, 0.0, M_PI_2 - 1e-6);
+  if (spec.facing == Facing::kDownhill && spec.speed_mps > 0.0 && acceleration_mps2 > 0.0) {
+    const double g = 9.81, v = spec.speed_mps;
+    const double allowed = sweepThresholds().slide_distance_m;
+    const auto unseen_overrun = [&](double slope) {
+      const double decel = g * (mu * std::cos(slope) - std::sin(slope));
+      if (decel >= acceleration_mps2) return allowed;
+      if (decel <= 0.0) return -allowed;
+      return allowed - 0.5 * v * v * (1.0 / decel - 1.0 / acceleration_mps2);
+    };
+    a.braking_slide_rad = bisect(unseen_overrun, 0.0, a.friction_rad);
+  }
   return a;
 }
 

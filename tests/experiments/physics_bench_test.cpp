@@ -73,6 +73,17 @@ TEST(PhysicsBench, AnalyticLimitsAtTheModelsCentreOfMass) {
   // The slippery robot: friction 0.5 on 0.5.
   across.bullet.friction = 0.5;
   EXPECT_NEAR(analyticLimits(robot, across, 0.0).friction_rad, std::atan(0.25), 1e-12);
+  EXPECT_TRUE(std::isnan(analyticLimits(robot, across, 1.0).braking_slide_rad));
+  // Braking downhill from 0.25 m/s at 1 m/s^2 on it: past the traction limit the braking
+  // overruns the stop; the slid rule (3 cm) sees it where 0.25^2 / 2 (1 / a_f - 1) = 0.03,
+  // a_f = g (0.25 cos s - sin s).
+  down.bullet.friction = 0.5;
+  const AnalyticLimits slippery = analyticLimits(robot, down, 1.0);
+  const double b = slippery.braking_slide_rad;
+  const double a_f = 9.81 * (0.25 * std::cos(b) - std::sin(b));
+  EXPECT_NEAR(0.5 * 0.25 * 0.25 * (1.0 / a_f - 1.0), 0.03, 1e-6);
+  EXPECT_GT(b, slippery.friction_with_acceleration_rad);
+  EXPECT_LT(b, slippery.friction_rad);
 }
 
 // Bullet against the analytic static limit on a heightfield plane: the braked robot stands
