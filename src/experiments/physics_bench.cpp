@@ -115,8 +115,13 @@ PhysicsBenchSummary runPhysicsBench(const PhysicsBenchOptions& options, std::ost
   std::vector<std::pair<std::string, std::function<void()>>> jobs;
   jobs.emplace_back("claims on sim_world",
                     [&] { results.claims = runClaims(world, options.quick); });
-  jobs.emplace_back("step height", [&] {
-    results.step = findStepLimit(world.robot, options.quick ? 0.004 : 0.001);
+  const double step_tolerance = options.quick ? 0.004 : 0.001;
+  jobs.emplace_back("step height",
+                    [&] { results.step = findStepLimit(world.robot, {}, step_tolerance); });
+  jobs.emplace_back("step height, slippery chassis", [&] {
+    BulletRobotParams slippery;
+    slippery.chassis_friction = kSlipperyChassisFriction;
+    results.step_slippery_chassis = findStepLimit(world.robot, slippery, step_tolerance);
   });
   for (std::size_t i = 0; i < results.specs.size(); ++i)
     jobs.emplace_back("sweep " + results.specs[i].name, [&, i] {

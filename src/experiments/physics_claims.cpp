@@ -203,7 +203,8 @@ std::vector<ClaimResult> runClaims(const Scenario& w, bool quick) {
   return out;
 }
 
-CriticalAngle findStepLimit(const RobotParams& robot, double tolerance_m) {
+CriticalAngle findStepLimit(const RobotParams& robot, const BulletRobotParams& bullet,
+                            double tolerance_m) {
   GridGeometry g;
   g.resolution = 0.02;
   g.size_x = 150;
@@ -219,7 +220,7 @@ CriticalAngle findStepLimit(const RobotParams& robot, double tolerance_m) {
     TrajectoryCheckOptions options;
     options.track.time_limit_s = 8.0;  // 4 s to the end; blocked runs need no more
     const TrajectoryCheck t = checkTrajectory(
-        {&map, &solids, &robot}, constantSpeed({{0, 0, 0}, {1.2, 0, 0}}, 0.3), options);
+        {&map, &solids, &robot, &bullet}, constantSpeed({{0, 0, 0}, {1.2, 0, 0}}, 0.3), options);
     RampRun r;
     r.slope_rad = h;
     r.failed = !t.reached;

@@ -15,8 +15,9 @@ struct PhysicsResults {
   RobotParams robot;
   std::vector<ClaimResult> claims;
   std::vector<SweepSpec> specs;
-  std::vector<CriticalAngle> sweeps;  ///< per spec
-  CriticalAngle step;                 ///< step height (m in the angle fields)
+  std::vector<CriticalAngle> sweeps;    ///< per spec
+  CriticalAngle step;                   ///< step height (m in the angle fields)
+  CriticalAngle step_slippery_chassis;  ///< the same with kSlipperyChassisFriction
   double wall_s = 0.0;
 
   /// Bullet runs behind the sweeps and the step search.

@@ -101,6 +101,10 @@ struct ClaimResult {
 std::vector<ClaimResult> runClaims(const Scenario& world, bool quick);
 
 /// Highest step (m) the robot drives up at 0.3 m/s from flat ground: [pass, fail] by bisection.
-CriticalAngle findStepLimit(const RobotParams& robot, double tolerance_m);
+CriticalAngle findStepLimit(const RobotParams& robot, const BulletRobotParams& bullet,
+                            double tolerance_m);
+
+/// The chassis friction of the step search's slippery-chassis run (0.1 on the ground's 2).
+constexpr double kSlipperyChassisFriction = 0.05;
 
 }  // namespace terranav::physics

@@ -48,13 +48,11 @@ Eigen::Vector3d terrainNormal(const ElevationMap& map, const Eigen::Vector2d& p)
 }  // namespace
 
 void BulletRobotParams::validate(const char* source) const {
-  const std::pair<const char*, double> positive[] = {{"chassis_mass_kg", chassis_mass_kg},
-                                                     {"wheel_mass_kg", wheel_mass_kg},
-                                                     {"wheel_radius_m", wheel_radius_m},
-                                                     {"wheel_width_m", wheel_width_m},
-                                                     {"max_wheel_torque_nm", max_wheel_torque_nm},
-                                                     {"friction", friction},
-                                                     {"time_step_s", time_step_s}};
+  const std::pair<const char*, double> positive[] = {
+      {"chassis_mass_kg", chassis_mass_kg},         {"wheel_mass_kg", wheel_mass_kg},
+      {"wheel_radius_m", wheel_radius_m},           {"wheel_width_m", wheel_width_m},
+      {"max_wheel_torque_nm", max_wheel_torque_nm}, {"friction", friction},
+      {"chassis_friction", chassis_friction},       {"time_step_s", time_step_s}};
   for (const auto& [key, value] : positive)
     TERRANAV_REQUIRE(std::isfinite(value) && value > 0.0, source, key, "must be positive",
                      toText(value));
@@ -206,6 +204,7 @@ void BulletWorld::Impl::addRobot(const ElevationMap& map, const std::vector<Soli
   base.translation() -= wheelClearance(base, robot, solids) * up;
   chassis = addBody(params.chassis_mass_kg, chassis_shape.get(),
                     toBt(base * Eigen::Translation3d(0, 0, chassis_z)));
+  chassis->setFriction(btScalar(params.chassis_friction));
   for (int k = 0; k < 4; ++k) {
     const double x = (k < 2 ? 0.5 : -0.5) * robot.wheel_base_m;
     const double y = (k % 2 == 0 ? 0.5 : -0.5) * robot.track_width_m;

@@ -32,6 +32,9 @@ struct BulletRobotParams {
   double wheel_width_m = 0.03;
   double max_wheel_torque_nm = 0.5;  ///< per wheel motor
   double friction = 2.0;             ///< wheels and terrain (Bullet multiplies the two)
+  /// The chassis against the terrain and the solids; by default the wheels' rubber. A chassis
+  /// with that grip pushes its nose up a step's wall (results/physics: step height).
+  double chassis_friction = 2.0;
   double time_step_s = 1.0 / 240.0;
   int solver_iterations = 50;
 
