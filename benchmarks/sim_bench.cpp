@@ -98,17 +98,14 @@ double analyticTipSlope(const RobotParams& robot, const Eigen::Vector2d& uphill)
 
 void printTipOverTable() {
   const RobotParams robot;
-  // The Bullet model: its own centre of mass, and sideways it rests on the wheels' outer rims.
-  const BulletRobotParams b;
-  RobotParams model = robot;
-  model.com_height_m = modelComHeight(robot, b);
-  model.track_width_m = robot.track_width_m + b.wheel_width_m;
+  // Sideways the Bullet model rests on its wheels' outer rims.
+  const RobotParams model = bulletSupportRobot(robot);
   std::printf(
       "\nTip-over: steepest slope the robot stands on (brakes on, 2 s), and where the\n"
-      "analytic static margin reaches zero for the configured centre of mass (%.3f m) and\n"
-      "for the Bullet model's (%.3f m; sideways, support at the wheels' outer rims)\n",
-      robot.com_height_m, model.com_height_m);
-  std::printf("  %-24s %-12s %-12s %s\n", "direction", "analytic", "model COM", "Bullet");
+      "analytic static margin reaches zero (centre of mass %.3f m) for support at the wheel\n"
+      "centres and, as the Bullet model stands, at the wheels' outer rims\n",
+      robot.com_height_m);
+  std::printf("  %-24s %-12s %-12s %s\n", "direction", "analytic", "at the rims", "Bullet");
   const struct {
     const char* name;
     Eigen::Vector2d uphill;

@@ -208,8 +208,9 @@ std::string writePhysicsReport(const PhysicsResults& r, const PhysicsBenchOption
      << r.robot.wheel_base_m << " m, track " << r.robot.track_width_m << " m, COM "
      << r.robot.com_height_m << " m in its file); Bullet model: chassis " << b.chassis_mass_kg
      << " kg, four wheels of " << b.wheel_mass_kg << " kg and radius " << b.wheel_radius_m
-     << " m, so its centre of mass is " << num(modelComHeight(r.robot, b)) << " m above the "
-     << "ground, and sideways it rests on the outer rims of its " << b.wheel_width_m
+     << " m; the chassis' own centre of mass sits " << num(chassisComHeight(r.robot, b))
+     << " m above the ground so that the robot's is at the file's " << r.robot.com_height_m
+     << " m, and sideways it rests on the outer rims of its " << b.wheel_width_m
      << " m wide wheels, " << num(r.robot.track_width_m + b.wheel_width_m, 2)
      << " m apart (the analytic limits below use both); motors " << b.max_wheel_torque_nm
      << " N m per wheel, friction " << b.friction << " on wheels and ground (Bullet multiplies: "

@@ -72,7 +72,7 @@ CriticalAngle findCriticalAngle(const std::function<RampRun(double)>& run, doubl
                                 double step, double tolerance);
 
 /// Analytic limits for a robot facing the slope as the sweep does, for the robot as Bullet
-/// builds it: the model's centre of mass (modelComHeight) and, sideways, the support at the
+/// builds it (bulletSupportRobot): the robot's centre of mass and, sideways, the support at the
 /// wheels' outer rims (track_width_m + wheel_width_m).
 struct AnalyticLimits {
   double geometric_rad = 0.0;          ///< static: atan(d / h) about the downhill edge

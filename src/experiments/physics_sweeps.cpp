@@ -73,16 +73,6 @@ void noteFailure(const std::vector<SimEvent>& events, RampRun& run) {
     }
 }
 
-// The robot as Bullet builds it: its centre of mass lowered by the wheels, and its lateral
-// support at the wheels' outer rims (a cylinder wheel tilted sideways rests on its rim); front
-// and rear the contacts stay under the axles.
-RobotParams modelRobot(const RobotParams& robot, const BulletRobotParams& bullet) {
-  RobotParams model = robot;
-  model.com_height_m = modelComHeight(robot, bullet);
-  model.track_width_m = robot.track_width_m + bullet.wheel_width_m;
-  return model;
-}
-
 SupportPlane planeOf(double slope_rad) {
   SupportPlane p;
   p.gradient = Eigen::Vector2d(std::tan(slope_rad), 0.0);
@@ -118,9 +108,10 @@ RampRun standOnRamp(const RobotParams& robot, const SweepSpec& spec, double slop
     run.failure = "slid";
     run.failure_time_s = kStandS;
   }
-  run.min_force_angle_rad = staticEdgeMargins(robotSupportOnPlane(modelRobot(robot, spec.bullet),
-                                                                  planeOf(slope_rad), start.yaw))
-                                .min_angle_rad;
+  run.min_force_angle_rad =
+      staticEdgeMargins(robotSupportOnPlane(bulletSupportRobot(robot, spec.bullet),
+                                            planeOf(slope_rad), start.yaw))
+          .min_angle_rad;
   return run;
 }
 
@@ -211,7 +202,7 @@ CriticalAngle findCriticalAngle(const std::function<RampRun(double)>& run, doubl
 
 AnalyticLimits analyticLimits(const RobotParams& robot, const SweepSpec& spec,
                               double acceleration_mps2) {
-  const RobotParams model = modelRobot(robot, spec.bullet);
+  const RobotParams model = bulletSupportRobot(robot, spec.bullet);
   const double yaw = yawOf(spec.facing);
   AnalyticLimits a;
   const double d =

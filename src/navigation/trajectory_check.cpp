@@ -63,8 +63,7 @@ std::string TrajectoryCheck::summary() const {
 std::vector<ExecutedStability> executedStability(const std::vector<PoseSample3>& samples,
                                                  const RobotParams& robot,
                                                  const BulletRobotParams& bullet) {
-  RobotParams model = robot;
-  model.com_height_m = modelComHeight(robot, bullet);
+  const RobotParams model = bulletSupportRobot(robot, bullet);
   const double below = chassisCentreHeight(robot);
   std::vector<ExecutedStability> out;
   out.reserve(samples.size());

@@ -60,10 +60,25 @@ void BulletRobotParams::validate(const char* source) const {
                    "solver_iterations", "must be between 1 and 10000", toText(solver_iterations));
 }
 
-double modelComHeight(const RobotParams& robot, const BulletRobotParams& params) {
+double chassisComHeight(const RobotParams& robot, const BulletRobotParams& params) {
   const double wheels = 4.0 * params.wheel_mass_kg;
-  return (params.chassis_mass_kg * chassisCentreHeight(robot) + wheels * params.wheel_radius_m) /
-         (params.chassis_mass_kg + wheels);
+  const double h =
+      (robot.com_height_m * (params.chassis_mass_kg + wheels) - wheels * params.wheel_radius_m) /
+      params.chassis_mass_kg;
+  TERRANAV_REQUIRE(
+      h >= robot.clearance_m && h <= robot.clearance_m + robot.height_m,
+      robot.source_file.empty() ? "robot" : robot.source_file.c_str(), "com_height_m",
+      "puts the chassis' own centre of mass (with the Bullet wheels' mass) outside its "
+      "box, at " +
+          toText(h) + " m",
+      toText(robot.com_height_m));
+  return h;
+}
+
+RobotParams bulletSupportRobot(const RobotParams& robot, const BulletRobotParams& params) {
+  RobotParams model = robot;
+  model.track_width_m = robot.track_width_m + params.wheel_width_m;
+  return model;
 }
 
 struct BulletWorld::Impl {
@@ -79,6 +94,8 @@ struct BulletWorld::Impl {
   WheelGroundCollision wheel_ground{terrain};  // the wheels' contacts with the heightfield
   std::unique_ptr<btHeightfieldTerrainShape> terrain_shape;
   std::unique_ptr<btBoxShape> chassis_shape;
+  std::unique_ptr<btCompoundShape> chassis_body_shape;  // the box, offset from the body's COM
+  double box_above_com_m = 0.0;                         // chassis box centre above its COM
   std::unique_ptr<btCylinderShape> wheel_shape;
   std::vector<std::unique_ptr<btBoxShape>> solid_shapes;
   btRigidBody* chassis = nullptr;
@@ -91,6 +108,10 @@ struct BulletWorld::Impl {
   btRigidBody* addBody(double mass, btCollisionShape* shape, const btTransform& pose) {
     btVector3 inertia(0, 0, 0);
     if (mass > 0) shape->calculateLocalInertia(btScalar(mass), inertia);
+    return addBody(mass, shape, pose, inertia);
+  }
+  btRigidBody* addBody(double mass, btCollisionShape* shape, const btTransform& pose,
+                       const btVector3& inertia) {
     motion_states.push_back(std::make_unique<btDefaultMotionState>(pose));
     btRigidBody::btRigidBodyConstructionInfo info(btScalar(mass), motion_states.back().get(), shape,
                                                   inertia);
@@ -179,7 +200,10 @@ void BulletWorld::Impl::addRobot(const ElevationMap& map, const std::vector<Soli
   // Chassis box with its underside clearance_m above the wheels' contact plane; wheels at the
   // corners of the wheel_base x track_width rectangle, axles along the chassis' y axis.
   const double r = params.wheel_radius_m;
-  const double chassis_z = robot.clearance_m + 0.5 * robot.height_m;  // above the ground
+  // The chassis body sits at its own centre of mass, which puts the robot's, wheels included, at
+  // robot.com_height_m; its box is offset from it.
+  const double chassis_z = chassisComHeight(robot, params);  // above the ground
+  box_above_com_m = chassisCentreHeight(robot) - chassis_z;
   chassis_shape = std::make_unique<btBoxShape>(btVector3(btScalar(0.5 * robot.length_m),
                                                          btScalar(0.5 * robot.width_m),
                                                          btScalar(0.5 * robot.height_m)));
@@ -202,8 +226,19 @@ void BulletWorld::Impl::addRobot(const ElevationMap& map, const std::vector<Soli
   // Resting, not dropped: the lowest wheel edge touches the ground or a solid's top. (A drop
   // of even 2 mm lands with a kick that tips a robot on a slope below its static limit.)
   base.translation() -= wheelClearance(base, robot, solids) * up;
-  chassis = addBody(params.chassis_mass_kg, chassis_shape.get(),
-                    toBt(base * Eigen::Translation3d(0, 0, chassis_z)));
+  btTransform box_in_body;
+  box_in_body.setIdentity();
+  box_in_body.setOrigin(btVector3(0, 0, btScalar(box_above_com_m)));
+  chassis_body_shape = std::make_unique<btCompoundShape>(false, 1);
+  chassis_body_shape->addChildShape(box_in_body, chassis_shape.get());
+  // A box's inertia about its centre, moved to the body's centre of mass (parallel axes).
+  const double m = params.chassis_mass_kg, d2 = box_above_com_m * box_above_com_m;
+  const double lx = robot.length_m, ly = robot.width_m, lz = robot.height_m;
+  const btVector3 inertia(btScalar(m * ((ly * ly + lz * lz) / 12.0 + d2)),
+                          btScalar(m * ((lx * lx + lz * lz) / 12.0 + d2)),
+                          btScalar(m * (lx * lx + ly * ly) / 12.0));
+  chassis = addBody(m, chassis_body_shape.get(), toBt(base * Eigen::Translation3d(0, 0, chassis_z)),
+                    inertia);
   chassis->setFriction(btScalar(params.chassis_friction));
   for (int k = 0; k < 4; ++k) {
     const double x = (k < 2 ? 0.5 : -0.5) * robot.wheel_base_m;
@@ -290,7 +325,7 @@ void BulletWorld::setGravity(const Eigen::Vector3d& gravity) {
 Eigen::Isometry3d BulletWorld::chassisPose() const {
   btTransform t;
   impl_->chassis->getMotionState()->getWorldTransform(t);
-  return fromBt(t);
+  return fromBt(t) * Eigen::Translation3d(0, 0, impl_->box_above_com_m);
 }
 
 Eigen::Vector3d BulletWorld::chassisVelocity() const {

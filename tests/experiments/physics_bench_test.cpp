@@ -1,7 +1,7 @@
 // The pieces of `bench physics` that need no long Bullet runs: the critical-angle search on a
 // known step function, and the analytic limits beside Bullet's (hand-computed: atan(d / h) at
-// the Bullet model's centre of mass and outer wheel rims, atan(mu), and the force angle with
-// 1 m/s^2).
+// the robot's centre of mass, which the Bullet model keeps, and its outer wheel rims, atan(mu), and
+// the force angle with 1 m/s^2).
 
 #include <cmath>
 
@@ -49,8 +49,10 @@ TEST(PhysicsBench, AnalyticLimitsAtTheModelsCentreOfMass) {
   const RobotParams robot = simRobot();
   SweepSpec down;
   down.facing = Facing::kDownhill;
-  const double h = modelComHeight(robot, down.bullet);
-  EXPECT_NEAR(h, (2.0 * 0.07 + 0.4 * 0.04) / 2.4, 1e-12);
+  const double h = robot.com_height_m;  // the Bullet model honours the file's
+  EXPECT_NEAR(h, 0.07, 1e-12);
+  // Its chassis' own centre of mass sits higher, to make up for the wheels' 0.4 kg at 0.04 m.
+  EXPECT_NEAR(chassisComHeight(robot, down.bullet), (0.07 * 2.4 - 0.4 * 0.04) / 2.0, 1e-12);
   const AnalyticLimits standing = analyticLimits(robot, down, 0.0);
   EXPECT_NEAR(standing.geometric_rad, std::atan(0.055 / h), 1e-9);
   EXPECT_NEAR(standing.with_acceleration_rad, standing.geometric_rad, 1e-6);  // acos near 0

@@ -48,9 +48,9 @@ TEST(CheckTrajectory, AnSCurveOnFlatGroundIsSafe) {
   EXPECT_TRUE(c.reached);
   EXPECT_TRUE(c.safe) << c.summary();
   EXPECT_TRUE(c.events.empty()) << c.summary();
-  // Flat-ground margin atan(0.055 / 0.065) = 0.70 rad, less what accelerating and turning take.
+  // Flat-ground margin atan(0.055 / 0.07) = 0.67 rad, less what accelerating and turning take.
   EXPECT_GT(c.min_stability_rad, 0.5) << c.summary();
-  EXPECT_NEAR(c.min_static_margin_rad, std::atan(0.055 / 0.065), 0.03);
+  EXPECT_NEAR(c.min_static_margin_rad, std::atan(0.055 / robot.com_height_m), 0.03);
   EXPECT_EQ(c.stability.size(), c.executed.size());
   EXPECT_NEAR(c.executed.back().x, 1.2, 0.15);
 }

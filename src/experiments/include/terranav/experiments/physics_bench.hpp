@@ -14,11 +14,11 @@
 // standing with its brakes on for 2 s, or driving 1.2 m along the slope direction at 0.25 and
 // 0.5 m/s and braking. The critical angle is the smallest slope with a physical failure
 // (tipped, slid, stuck, left the map): a coarse scan in 0.1 rad steps, then bisection to
-// 0.002 rad. Beside it: the static geometric limit at the Bullet model's centre of mass
-// (atan(d / h)), the same with the run's acceleration (force angle, stability.hpp), and the
-// friction limit atan(mu) (mu = the product of the wheels' and the ground's friction, as Bullet
-// combines them), also for a slippery robot (friction 0.5 on 0.5) where sliding comes first.
-// And the highest step the robot climbs (bisection), against its 2 cm clearance.
+// 0.002 rad. Beside it: the static geometric limit at the robot's centre of mass, which the
+// Bullet model keeps (atan(d / h)), the same with the run's acceleration (force angle,
+// stability.hpp), and the friction limit atan(mu) (mu = the product of the wheels' and the ground's
+// friction, as Bullet combines them), also for a slippery robot (friction 0.5 on 0.5) where sliding
+// comes first. And the highest step the robot climbs (bisection), against its 2 cm clearance.
 //
 // Writes <output>/physics.md (claims and tables), sweeps.csv (every run), sweeps.png (the sweeps
 // plotted) and README.md (command, revision, machine, how to reproduce).

@@ -67,7 +67,7 @@ struct TrajectoryCheck {
 bool isPhysicalFailure(SimEventKind kind);
 
 /// Force-angle stability of executed states of the Bullet robot: the support rectangle under the
-/// chassis as it stands (its attitude), the Bullet model's centre of mass (modelComHeight) and
+/// chassis as it stands (its attitude) with the Bullet model's support (bulletSupportRobot) and
 /// the acceleration from the samples' velocities (central differences).
 std::vector<ExecutedStability> executedStability(const std::vector<PoseSample3>& samples,
                                                  const RobotParams& robot,

@@ -42,11 +42,16 @@ struct BulletRobotParams {
   void validate(const char* source = "bullet robot") const;
 };
 
-/// Height of the Bullet model's centre of mass above the wheels' contact plane: the chassis box
-/// centre (clearance_m + height_m / 2) and the four wheel axles (wheel_radius_m), by mass. The
-/// wheels put it below RobotParams::com_height_m when that is the box centre; the analytic limits
-/// "for the same robot" use this value.
-double modelComHeight(const RobotParams& robot, const BulletRobotParams& params = {});
+/// Height above the wheels' contact plane at which the Bullet model puts the chassis' own centre
+/// of mass, so that the robot's, wheels included, is at RobotParams::com_height_m:
+/// (com (m_chassis + 4 m_wheel) - 4 m_wheel r) / m_chassis. Throws InputError when that lies
+/// outside the chassis box.
+double chassisComHeight(const RobotParams& robot, const BulletRobotParams& params = {});
+
+/// The robot as the Bullet model stands for the analytic limits: its centre of mass where the
+/// file puts it (chassisComHeight makes that so), and its lateral support at the wheels' outer
+/// rims (a cylinder wheel tilted sideways rests on its rim): track_width_m + wheel_width_m.
+RobotParams bulletSupportRobot(const RobotParams& robot, const BulletRobotParams& params = {});
 
 /// Height of the chassis box centre above the wheels' contact plane: clearance_m + height_m / 2.
 inline double chassisCentreHeight(const RobotParams& robot) {
