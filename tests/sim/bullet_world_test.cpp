@@ -54,9 +54,8 @@ TEST(BulletWorld, TipsOverOnASideSlopeBeyondTheStaticMarginOnly) {
   const RobotParams robot;
   // Side slope (the plane rises along y, the robot faces +x): 5 degrees either side of the
   // lateral edge's angle atan(track / 2h) = 59 degrees, where the analytic margin changes sign.
-  // (benchmarks/sim_bench: the Bullet robot, whose wheels put its centre of mass at 0.065 m
-  // rather than 0.06 m and which rests on its wheels' outer rims, stands at 60 degrees, where
-  // that model's margin reaches 0 at 60.5.)
+  // (benchmarks/sim_bench: the Bullet robot rests on its wheels' outer rims, so it stands to
+  // 62 degrees, where that support's margin reaches 0 at 62.4.)
   const double lateral = std::atan(0.5 * robot.track_width_m / robot.com_height_m);
   for (const double offset_deg : {-5.0, 5.0}) {
     const double slope = lateral + offset_deg * M_PI / 180.0;
