@@ -35,9 +35,7 @@ struct Predicted {
 // forwards). Friction: braking facing downhill, the robot slides once the braking overruns the
 // stop by the slid rule's distance (braking_slide_rad); uphill and across, too little traction
 // only slows the start, so the run fails where the robot cannot hold the slope at all, atan(mu).
-Predicted predicted(const RobotParams& robot, const SweepSpec& spec) {
-  const AnalyticLimits a =
-      analyticLimits(robot, spec, spec.speed_mps > 0 ? robot.max_v_acc_mps2 : 0.0);
+Predicted predicted(const AnalyticLimits& a) {
   const double friction = std::isfinite(a.braking_slide_rad) ? a.braking_slide_rad : a.friction_rad;
   return a.with_acceleration_rad <= friction ? Predicted{"tip", a.with_acceleration_rad}
                                              : Predicted{"slide", friction};
@@ -63,7 +61,7 @@ std::string sweepTable(const PhysicsResults& r) {
     const CriticalAngle& c = r.sweeps[i];
     const AnalyticLimits a =
         analyticLimits(r.robot, s, s.speed_mps > 0 ? r.robot.max_v_acc_mps2 : 0.0);
-    const Predicted p = predicted(r.robot, s);
+    const Predicted p = predicted(a);
     const bool found = std::isfinite(c.fail_rad);
     const double diff = found ? c.estimate() - p.rad : NAN;
     md << "| " << s.name << " | " << num(s.bullet.friction * s.bullet.friction, 2) << " | "
@@ -211,7 +209,7 @@ std::string writePhysicsReport(const PhysicsResults& r, const PhysicsBenchOption
      << " m; the chassis' own centre of mass sits " << num(chassisComHeight(r.robot, b))
      << " m above the ground so that the robot's is at the file's " << r.robot.com_height_m
      << " m, and sideways it rests on the outer rims of its " << b.wheel_width_m
-     << " m wide wheels, " << num(r.robot.track_width_m + b.wheel_width_m, 2)
+     << " m wide wheels, " << num(bulletSupportRobot(r.robot, b).track_width_m, 2)
      << " m apart (the analytic limits below use both); motors " << b.max_wheel_torque_nm
      << " N m per wheel, friction " << b.friction << " on wheels and ground (Bullet multiplies: "
      << "mu " << b.friction * b.friction << "), step " << num(b.time_step_s, 5) << " s, "

@@ -230,7 +230,7 @@ AnalyticLimits analyticLimits(const RobotParams& robot, const SweepSpec& spec,
   };
   a.friction_with_acceleration_rad = bisect(traction, 0.0, M_PI_2 - 1e-6);
   if (spec.facing == Facing::kDownhill && spec.speed_mps > 0.0 && acceleration_mps2 > 0.0) {
-    const double g = 9.81, v = spec.speed_mps;
+    const double g = -standardGravity().z(), v = spec.speed_mps;
     const double allowed = sweepThresholds().slide_distance_m;
     const auto unseen_overrun = [&](double slope) {
       const double decel = g * (mu * std::cos(slope) - std::sin(slope));

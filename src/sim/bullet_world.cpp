@@ -8,32 +8,13 @@
 #include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
 #include <btBulletDynamicsCommon.h>
 
+#include "bullet_conversions.hpp"
 #include "terranav/core/error.hpp"
 #include "terranav/sim/wheel_ground_contact.hpp"
 #include "wheel_ground_algorithm.hpp"
 
 namespace terranav {
 namespace {
-
-btVector3 toBt(const Eigen::Vector3d& v) {
-  return {btScalar(v.x()), btScalar(v.y()), btScalar(v.z())};
-}
-Eigen::Vector3d fromBt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
-
-btTransform toBt(const Eigen::Isometry3d& t) {
-  const Eigen::Quaterniond q(t.linear());
-  return btTransform(
-      btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w())),
-      toBt(t.translation()));
-}
-
-Eigen::Isometry3d fromBt(const btTransform& t) {
-  const btQuaternion q = t.getRotation();
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).toRotationMatrix();
-  out.translation() = fromBt(t.getOrigin());
-  return out;
-}
 
 // Unit normal of the terrain at p from central differences of the bilinear height (+z where a
 // neighbour is unknown or off the map).
@@ -43,6 +24,12 @@ Eigen::Vector3d terrainNormal(const ElevationMap& map, const Eigen::Vector2d& p)
   const auto xp = z(h, 0), xm = z(-h, 0), yp = z(0, h), ym = z(0, -h);
   if (!(xp && xm && yp && ym)) return Eigen::Vector3d::UnitZ();
   return Eigen::Vector3d(-(*xp - *xm) / (2 * h), -(*yp - *ym) / (2 * h), 1.0).normalized();
+}
+
+// Wheel k's axle centre in the chassis frame (x forward, y left): FL, FR, RL, RR.
+Eigen::Vector2d wheelPosition(const RobotParams& robot, int k) {
+  return {(k < 2 ? 0.5 : -0.5) * robot.wheel_base_m,
+          (k % 2 == 0 ? 0.5 : -0.5) * robot.track_width_m};
 }
 
 }  // namespace
@@ -179,9 +166,8 @@ double BulletWorld::Impl::wheelClearance(const Eigen::Isometry3d& base, const Ro
   Eigen::Vector3d down = -Eigen::Vector3d::UnitZ();
   down = (down - down.dot(wheel.axle) * wheel.axle).normalized();
   for (int k = 0; k < 4; ++k) {
-    const double x = (k < 2 ? 0.5 : -0.5) * robot.wheel_base_m;
-    const double y = (k % 2 == 0 ? 0.5 : -0.5) * robot.track_width_m;
-    wheel.centre = base * Eigen::Vector3d(x, y, wheel.radius_m);
+    const Eigen::Vector2d xy = wheelPosition(robot, k);
+    wheel.centre = base * Eigen::Vector3d(xy.x(), xy.y(), wheel.radius_m);
     for (const WheelGroundContact& c : wheelGroundContacts(terrain, wheel))
       if (c.valid) clearance = std::min(clearance, c.distance_m);
     for (const double side : {-0.5, 0.5}) {
@@ -241,8 +227,8 @@ void BulletWorld::Impl::addRobot(const ElevationMap& map, const std::vector<Soli
                     inertia);
   chassis->setFriction(btScalar(params.chassis_friction));
   for (int k = 0; k < 4; ++k) {
-    const double x = (k < 2 ? 0.5 : -0.5) * robot.wheel_base_m;
-    const double y = (k % 2 == 0 ? 0.5 : -0.5) * robot.track_width_m;
+    const Eigen::Vector2d xy = wheelPosition(robot, k);
+    const double x = xy.x(), y = xy.y();
     btRigidBody* wheel = addBody(params.wheel_mass_kg, wheel_shape.get(),
                                  toBt(base * Eigen::Translation3d(x, y, r)));
     hinges.push_back(std::make_unique<btHingeConstraint>(

@@ -8,15 +8,11 @@
 #include <BulletCollision/CollisionDispatch/btManifoldResult.h>
 #include <BulletCollision/CollisionShapes/btCylinderShape.h>
 
+#include "bullet_conversions.hpp"
 #include "terranav/sim/wheel_ground_contact.hpp"
 
 namespace terranav {
 namespace {
-
-Eigen::Vector3d fromBt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
-btVector3 toBt(const Eigen::Vector3d& v) {
-  return {btScalar(v.x()), btScalar(v.y()), btScalar(v.z())};
-}
 
 class WheelGroundAlgorithm : public btActivatingCollisionAlgorithm {
  public:

@@ -1,9 +1,7 @@
 #include "terranav/sim/wheel_ground_contact.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
-#include <optional>
 #include <utility>
 
 namespace terranav {
