@@ -4,6 +4,7 @@
 // not below it.
 
 #include <cmath>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -94,6 +95,15 @@ TEST(BulletWorld, RejectsBadInput) {
   g.resolution = 0.05;
   g.size_x = g.size_y = 10;
   EXPECT_THROW(BulletWorld(ElevationMap(g), robot, {0.2, 0.2, 0.0}), InputError);  // all unknown
+  // A centre of mass so low that the chassis' own would have to sit below its box.
+  RobotParams low = robot;
+  low.com_height_m = 0.02;
+  try {
+    BulletWorld(plane(0, 0), low, {0.0, 0.0, 0.0});
+    ADD_FAILURE() << "no error for com_height_m 0.02";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("com_height_m"), std::string::npos) << e.what();
+  }
   BulletWorld world(plane(0, 0), robot, {0.0, 0.0, 0.0});
   EXPECT_THROW(world.drive({std::nan(""), 0.0}, 1.0), InputError);
 }
