@@ -42,7 +42,8 @@ void addNavigateCommand(CLI::App& app) {
   addIntegerOption(*cmd, "navigate", "--seed", o->seed, 0, kMaxSeed,
                    "Seed of camera noise, odometry and MPPI");
   cmd->add_option("--time-limit", o->time_limit_s,
-                  "Simulated seconds before a timeout (0: 3 s per metre of the route + 60 s)")
+                  "Simulated seconds before a timeout (0: five times the route at the robot's top "
+                  "speed, plus 60 s)")
       ->capture_default_str();
   cmd->add_option("--unseen-cost", o->unseen_cost_per_m,
                   "The global planner's extra cost per metre through cells the live map does not "

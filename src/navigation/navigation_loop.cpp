@@ -213,7 +213,9 @@ double Loop::timeLimit() const {
   double length = distance(plant_->pose(), waypoints_.front());
   for (std::size_t i = 1; i < waypoints_.size(); ++i)
     length += distance(waypoints_[i - 1], waypoints_[i]);
-  return 3.0 * length + 60.0;
+  // Detours round what the map reveals and the controllers' slowing on slopes take several
+  // times the straight route at top speed (MPPI on sim_world: about 0.2 m/s over 2 x the route).
+  return 5.0 * length / world_.robot->max_v_mps + 60.0;
 }
 
 void Loop::plan(NavigationUpdate& update, const ElevationMap& live) {

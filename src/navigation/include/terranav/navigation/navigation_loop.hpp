@@ -54,7 +54,7 @@ struct NavigationOptions {
   double control_dt_s = 0.1;          ///< MPPI at 10 Hz
   int control_steps_per_update = 10;  ///< mapping and planning every second
   double goal_tolerance_m = 0.15;     ///< a waypoint counts as reached within this
-  double time_limit_s = 0.0;          ///< 0: 3 s per metre of the waypoints' polyline, plus 60 s
+  double time_limit_s = 0.0;          ///< 0: 5 x the waypoints' polyline at top speed, + 60 s
   /// "route": the reference is the straight line from the robot to the current waypoint (the
   /// paper's route mode); else a planner name of planPath, run on the inpainted live map.
   std::string planner = "thetastar";
