@@ -77,7 +77,9 @@ struct BulletWorld::Impl {
   btSequentialImpulseConstraintSolver solver;
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
 
-  ElevationMap terrain;  // the heightfield's samples (unknown cells filled), also for the tilt
+  // The heightfield's samples (unknown cells filled, the border run on), also for the tilt.
+  ElevationMap terrain;
+  GridGeometry map_geometry;                   // the map's own rectangle: leaving it is an event
   WheelGroundCollision wheel_ground{terrain};  // the wheels' contacts with the heightfield
   std::unique_ptr<btHeightfieldTerrainShape> terrain_shape;
   std::unique_ptr<btBoxShape> chassis_shape;
@@ -109,7 +111,7 @@ struct BulletWorld::Impl {
     return bodies.back().get();
   }
 
-  void addTerrain(const ElevationMap& map, float lowest, float highest);
+  void addTerrain(const ElevationMap& map, float lowest, float highest, double margin_m);
   void addSolid(const SolidBox& solid, std::size_t index);
   void addRobot(const ElevationMap& map, const std::vector<SolidBox>& solids,
                 const RobotParams& robot, const Pose2& start, double cell_ground);
@@ -122,14 +124,28 @@ struct BulletWorld::Impl {
   }
 };
 
-void BulletWorld::Impl::addTerrain(const ElevationMap& map, float lowest, float highest) {
-  terrain = map;
+void BulletWorld::Impl::addTerrain(const ElevationMap& map, float lowest, float highest,
+                                   double margin_m) {
+  // The map's border cells run on for margin_m beyond it, as the kinematic side reads a map
+  // (heights clamp at the border): a robot at the edge does not fall off the end of the world,
+  // it leaves the map (an event of its own).
+  map_geometry = map.geometry();
+  const int pad = static_cast<int>(std::ceil(margin_m / map_geometry.resolution));
+  GridGeometry g = map_geometry;
+  g.size_x += 2 * pad;
+  g.size_y += 2 * pad;
+  g.origin -= Eigen::Vector2d::Constant(pad * map_geometry.resolution);
+  terrain = ElevationMap(g);
   Eigen::MatrixXf& heights = terrain.elevation();
-  heights = heights.unaryExpr([lowest](float h) { return std::isnan(h) ? lowest : h; });
+  for (int iy = 0; iy < g.size_y; ++iy)
+    for (int ix = 0; ix < g.size_x; ++ix) {
+      const float h = map.at(std::clamp(ix - pad, 0, map.sizeX() - 1),
+                             std::clamp(iy - pad, 0, map.sizeY() - 1));
+      heights(ix, iy) = std::isnan(h) ? lowest : h;
+    }
   // Heightfield: one sample per cell centre, read in place from the layer (x fastest, as Bullet
   // expects). Bullet centres the shape on its bounding box, so the body sits at the middle of
   // the samples' extent.
-  const GridGeometry& g = map.geometry();
   terrain_shape = std::make_unique<btHeightfieldTerrainShape>(
       g.size_x, g.size_y, heights.data(), btScalar(1), btScalar(lowest), btScalar(highest), 2,
       PHY_FLOAT, false);
@@ -259,7 +275,7 @@ BulletWorld::BulletWorld(const ElevationMap& terrain, const std::vector<SolidBox
   w.wheel_ground.registerWith(w.dispatcher);
   w.world.setGravity(btVector3(0, 0, btScalar(-9.81)));
   w.world.getSolverInfo().m_numIterations = params.solver_iterations;
-  w.addTerrain(terrain, range->first, range->second);
+  w.addTerrain(terrain, range->first, range->second, std::hypot(robot.length_m, robot.width_m));
   for (std::size_t i = 0; i < solids.size(); ++i) w.addSolid(solids[i], i);
   w.addRobot(terrain, solids, robot, start, *ground);
 }
@@ -294,8 +310,7 @@ void BulletWorld::drive(const Twist& command, double duration_s) {
     sample.velocity = chassisVelocity();
     sample.terrain_normal = terrainNormal(w.terrain, sample.pose.translation().head<2>());
     sample.chassis_contact = chassisTouches();
-    sample.on_map =
-        w.terrain.geometry().contains(Eigen::Vector2d(sample.pose.translation().head<2>()));
+    sample.on_map = w.map_geometry.contains(Eigen::Vector2d(sample.pose.translation().head<2>()));
     monitor_.update(sample, dt);
   }
 }

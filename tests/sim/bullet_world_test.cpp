@@ -51,6 +51,22 @@ TEST(BulletWorld, DrivesForwardAndTurnsLikeTheCommands) {
   EXPECT_NEAR(turned.x, 0.0, 0.05);
 }
 
+TEST(BulletWorld, AtTheMapsEdgeTheRobotLeavesTheMapWithoutFallingOff) {
+  // The ground runs on past the border, as the kinematic side reads the map: driven over the
+  // edge, the robot stays level and reports leaving the map (with a cliff at the edge its front
+  // wheels would drop and it would pitch nose down).
+  const RobotParams robot;
+  BulletWorld world(plane(0.0, 0.0), robot, {1.2, 0.0, 0.0});
+  world.drive({0.3, 0.0}, 1.6);
+  const Pose2 end = world.planarPose();
+  EXPECT_GT(end.x, 1.55);  // the chassis' centre is past the map's edge at 1.5
+  EXPECT_LT(world.tiltFromTerrainRad(), 0.05);
+  EXPECT_FALSE(world.tippedOver());
+  bool left = false;
+  for (const SimEvent& e : world.events()) left = left || e.kind == SimEventKind::kLeftMap;
+  EXPECT_TRUE(left);
+}
+
 TEST(BulletWorld, TipsOverOnASideSlopeBeyondTheStaticMarginOnly) {
   const RobotParams robot;
   // Side slope (the plane rises along y, the robot faces +x): 5 degrees either side of the
