@@ -134,6 +134,20 @@ ElevationMap inpaintUnknown(const ElevationMap& map) {
   return out;
 }
 
+bool clearBehind(const TerrainPlanningContext& terrain, const MaskLayer& unseen, const Pose2& pose,
+                 double distance_m) {
+  const GridGeometry& g = terrain.map().geometry();
+  const double step = 0.25 * g.resolution;
+  const int n = std::max(1, static_cast<int>(std::ceil(distance_m / step)));
+  for (int k = 1; k <= n; ++k) {
+    const double back = distance_m * k / n;
+    const Pose2 q{pose.x - back * std::cos(pose.yaw), pose.y - back * std::sin(pose.yaw), pose.yaw};
+    const auto cell = g.cellAt(q.position());
+    if (!cell || unseen(cell->ix, cell->iy) || !terrain.validity().isValid(q)) return false;
+  }
+  return true;
+}
+
 namespace {
 
 // The robot's true base: Bullet's chassis attitude over the truth's support plane, or the
@@ -180,6 +194,8 @@ class Loop {
   StuckDetector stuck_;
   NavigationResult result_;
   Path global_path_;
+  std::unique_ptr<TerrainPlanningContext> terrain_;  // the latest live map, filled, for checks
+  MaskLayer unseen_;                                 // its cells the live map had not seen
   int waypoint_ = 0;
   int blocked_run_ = 0;
   int backup_steps_left_ = 0;
@@ -220,16 +236,17 @@ double Loop::timeLimit() const {
 
 void Loop::plan(NavigationUpdate& update, const ElevationMap& live) {
   const Pose2 pose = live_->estimatedPose();
+  const auto t0 = Clock::now();
+  unseen_ = live.elevation().array().isNaN().cast<std::uint8_t>();
+  terrain_ = std::make_unique<TerrainPlanningContext>(inpaintUnknown(live), world_.planning,
+                                                      unseen_, options_.unseen_cost_per_m);
+  const TerrainPlanningContext& context = *terrain_;
   if (options_.planner == "route") {  // the paper's route mode: the line to the waypoint
     Pose2 goal = target();
     goal.yaw = std::atan2(goal.y - pose.y, goal.x - pose.x);
     global_path_ = {pose, goal};
     return;
   }
-  const auto t0 = Clock::now();
-  const MaskLayer unseen = live.elevation().array().isNaN().cast<std::uint8_t>();
-  const TerrainPlanningContext context(inpaintUnknown(live), world_.planning, unseen,
-                                       options_.unseen_cost_per_m);
   PlanRequest request;
   request.planner = options_.planner;
   request.start = pose;
@@ -302,7 +319,8 @@ Twist Loop::command(const Pose2& pose) {
   blocked_run_ = c.blocked ? blocked_run_ + 1 : 0;
   result_.blocked_steps += c.blocked ? 1 : 0;
   if (blocked_run_ >= options_.recovery_after_blocked_steps &&
-      result_.recoveries < options_.max_recoveries) {
+      result_.recoveries < options_.max_recoveries && terrain_ &&
+      clearBehind(*terrain_, unseen_, pose, options_.backup_distance_m)) {
     ++result_.recoveries;
     blocked_run_ = 0;
     backup_steps_left_ = static_cast<int>(std::ceil(

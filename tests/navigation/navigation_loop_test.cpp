@@ -184,6 +184,33 @@ TEST(NavigationLoop, InpaintingContinuesSlopesWithinTheKnownHeights) {
   for (int ix = 3; ix < 6; ++ix) EXPECT_FLOAT_EQ(filled.at(ix, 0), 2.0f) << ix;  // clamped
 }
 
+TEST(NavigationLoop, TheRecoveryBacksUpOnlyOverSeenValidGround) {
+  // Flat ground with a 0.3 m drop for x < 0.7 behind a robot facing +x. Backing up must not
+  // bring its footprint over the edge, nor onto ground the live map has not seen.
+  GridGeometry g;
+  g.resolution = 0.05;
+  g.size_x = g.size_y = 40;
+  ElevationMap map(g, Eigen::MatrixXf::Zero(g.size_x, g.size_y));
+  for (int iy = 0; iy < g.size_y; ++iy)
+    for (int ix = 0; ix < g.size_x; ++ix)
+      if (g.cellCenter({ix, iy}).x() < 0.7) map.at(ix, iy) = -0.3f;
+  const TerrainSetup setup = setupOf("terranav_sr", RobotParams{}).terrain;
+  const double r = setup.robot.footprint_radius_m;
+  MaskLayer unseen = MaskLayer::Zero(g.size_x, g.size_y);
+  const TerrainPlanningContext terrain(map, setup, unseen, 2.0);
+  EXPECT_TRUE(clearBehind(terrain, unseen, {1.5, 1.0, 0.0}, 0.15));
+  // 0.15 m back from 0.05 m beyond the edge plus the footprint radius: over the edge.
+  EXPECT_FALSE(clearBehind(terrain, unseen, {0.75 + r, 1.0, 0.0}, 0.15));
+  // 0.05 m back from 0.35 m beyond it: clear.
+  EXPECT_TRUE(clearBehind(terrain, unseen, {1.05 + r, 1.0, 0.0}, 0.05));
+  // Unseen ground behind counts as blocked, whatever the filled map guesses there.
+  for (int iy = 0; iy < g.size_y; ++iy)
+    for (int ix = 0; ix < g.size_x; ++ix)
+      if (g.cellCenter({ix, iy}).x() < 1.45) unseen(ix, iy) = 1;
+  const TerrainPlanningContext partly_seen(map, setup, unseen, 2.0);
+  EXPECT_FALSE(clearBehind(partly_seen, unseen, {1.5, 1.0, 0.0}, 0.15));
+}
+
 TEST(NavigationLoop, RejectsBadOptionsAndGoalsByName) {
   NavigationOptions o;
   o.control_dt_s = 0.0;

@@ -30,6 +30,7 @@
 #include "terranav/navigation/local_controller.hpp"
 #include "terranav/navigation/plant.hpp"
 #include "terranav/planners/global/plan_status.hpp"
+#include "terranav/planners/global/terrain_planning.hpp"
 
 namespace terranav {
 
@@ -76,7 +77,7 @@ struct NavigationOptions {
   int blocked_steps_to_abort = 30;  ///< consecutive blocked control steps that end the run
   /// Recovery (as Nav2's BackUp behaviour): after this many consecutive blocked steps the robot
   /// backs up straight by backup_distance_m at backup_speed_mps, then the controller tries again;
-  /// at most max_recoveries times per run, 0 disables it.
+  /// at most max_recoveries times per run, 0 disables it, and only where clearBehind allows.
   int recovery_after_blocked_steps = 5;
   double backup_distance_m = 0.15;
   double backup_speed_mps = 0.1;
@@ -166,5 +167,12 @@ NavigationResult navigate(const NavigationWorld& world, const Pose2& start, cons
 /// (an optimistic guess for planning through unexplored ground that keeps slopes sloping). A map
 /// without known cells is returned filled with 0.
 ElevationMap inpaintUnknown(const ElevationMap& map);
+
+/// Whether the robot can back up straight from `pose` by distance_m: every pose along the way
+/// (a quarter cell apart) lies on a cell the live map has seen (`unseen` == 0) and is valid on
+/// `terrain`. The loop's recovery backs up only then, as Nav2's BackUp checks its costmap, so it
+/// does not reverse off a drop it cannot see behind it.
+bool clearBehind(const TerrainPlanningContext& terrain, const MaskLayer& unseen, const Pose2& pose,
+                 double distance_m);
 
 }  // namespace terranav
