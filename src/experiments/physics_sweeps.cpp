@@ -232,13 +232,13 @@ AnalyticLimits analyticLimits(const RobotParams& robot, const SweepSpec& spec,
   if (spec.facing == Facing::kDownhill && spec.speed_mps > 0.0 && acceleration_mps2 > 0.0) {
     const double g = -standardGravity().z(), v = spec.speed_mps;
     const double allowed = sweepThresholds().slide_distance_m;
-    const auto unseen_overrun = [&](double slope) {
+    const auto overrun_margin = [&](double slope) {
       const double decel = g * (mu * std::cos(slope) - std::sin(slope));
       if (decel >= acceleration_mps2) return allowed;
       if (decel <= 0.0) return -allowed;
       return allowed - 0.5 * v * v * (1.0 / decel - 1.0 / acceleration_mps2);
     };
-    a.braking_slide_rad = bisect(unseen_overrun, 0.0, a.friction_rad);
+    a.braking_slide_rad = bisect(overrun_margin, 0.0, a.friction_rad);
   }
   return a;
 }

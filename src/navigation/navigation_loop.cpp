@@ -134,7 +134,7 @@ ElevationMap inpaintUnknown(const ElevationMap& map) {
   return out;
 }
 
-bool clearBehind(const TerrainPlanningContext& terrain, const MaskLayer& unseen, const Pose2& pose,
+bool clearBehind(const TerrainPlanningContext& terrain, const ElevationMap& live, const Pose2& pose,
                  double distance_m) {
   const GridGeometry& g = terrain.map().geometry();
   const double step = 0.25 * g.resolution;
@@ -143,7 +143,7 @@ bool clearBehind(const TerrainPlanningContext& terrain, const MaskLayer& unseen,
     const double back = distance_m * k / n;
     const Pose2 q{pose.x - back * std::cos(pose.yaw), pose.y - back * std::sin(pose.yaw), pose.yaw};
     const auto cell = g.cellAt(q.position());
-    if (!cell || unseen(cell->ix, cell->iy) || !terrain.validity().isValid(q)) return false;
+    if (!cell || !live.isKnown(cell->ix, cell->iy) || !terrain.validity().isValid(q)) return false;
   }
   return true;
 }
@@ -175,6 +175,9 @@ class Loop {
   void mapAndPlan(int step);
   void plan(NavigationUpdate& update, const ElevationMap& live);
   Pose2 target() const { return waypoints_[waypoint_]; }
+  /// The planner's model of the live map (filled, unseen cells dearer), built on first use
+  /// after each update: the global planner's, and the back-up's check.
+  const TerrainPlanningContext& liveTerrain(const ElevationMap& live);
   double timeLimit() const;
   std::optional<NavigationStatus> controlStep();
   Twist command(const Pose2& pose);
@@ -194,8 +197,7 @@ class Loop {
   StuckDetector stuck_;
   NavigationResult result_;
   Path global_path_;
-  std::unique_ptr<TerrainPlanningContext> terrain_;  // the latest live map, filled, for checks
-  MaskLayer unseen_;                                 // its cells the live map had not seen
+  std::unique_ptr<TerrainPlanningContext> terrain_;  // liveTerrain(), reset at each update
   int waypoint_ = 0;
   int blocked_run_ = 0;
   int backup_steps_left_ = 0;
@@ -234,19 +236,25 @@ double Loop::timeLimit() const {
   return 5.0 * length / world_.robot->max_v_mps + 60.0;
 }
 
+const TerrainPlanningContext& Loop::liveTerrain(const ElevationMap& live) {
+  if (!terrain_)
+    terrain_ = std::make_unique<TerrainPlanningContext>(
+        inpaintUnknown(live), world_.planning,
+        live.elevation().array().isNaN().cast<std::uint8_t>(), options_.unseen_cost_per_m);
+  return *terrain_;
+}
+
 void Loop::plan(NavigationUpdate& update, const ElevationMap& live) {
   const Pose2 pose = live_->estimatedPose();
-  const auto t0 = Clock::now();
-  unseen_ = live.elevation().array().isNaN().cast<std::uint8_t>();
-  terrain_ = std::make_unique<TerrainPlanningContext>(inpaintUnknown(live), world_.planning,
-                                                      unseen_, options_.unseen_cost_per_m);
-  const TerrainPlanningContext& context = *terrain_;
+  terrain_.reset();                   // the map has changed
   if (options_.planner == "route") {  // the paper's route mode: the line to the waypoint
     Pose2 goal = target();
     goal.yaw = std::atan2(goal.y - pose.y, goal.x - pose.x);
     global_path_ = {pose, goal};
     return;
   }
+  const auto t0 = Clock::now();
+  const TerrainPlanningContext& context = liveTerrain(live);
   PlanRequest request;
   request.planner = options_.planner;
   request.start = pose;
@@ -319,8 +327,9 @@ Twist Loop::command(const Pose2& pose) {
   blocked_run_ = c.blocked ? blocked_run_ + 1 : 0;
   result_.blocked_steps += c.blocked ? 1 : 0;
   if (blocked_run_ >= options_.recovery_after_blocked_steps &&
-      result_.recoveries < options_.max_recoveries && terrain_ &&
-      clearBehind(*terrain_, unseen_, pose, options_.backup_distance_m)) {
+      result_.recoveries < options_.max_recoveries &&
+      clearBehind(liveTerrain(live_->current()), live_->current(), pose,
+                  options_.backup_distance_m)) {
     ++result_.recoveries;
     blocked_run_ = 0;
     backup_steps_left_ = static_cast<int>(std::ceil(

@@ -10,6 +10,7 @@
 
 #include "bullet_conversions.hpp"
 #include "terranav/core/error.hpp"
+#include "terranav/robot/stability.hpp"
 #include "terranav/sim/wheel_ground_contact.hpp"
 #include "wheel_ground_algorithm.hpp"
 
@@ -273,7 +274,7 @@ BulletWorld::BulletWorld(const ElevationMap& terrain, const std::vector<SolidBox
   w.params = params;
   w.track_width_m = robot.track_width_m;
   w.wheel_ground.registerWith(w.dispatcher);
-  w.world.setGravity(btVector3(0, 0, btScalar(-9.81)));
+  w.world.setGravity(toBt(standardGravity()));
   w.world.getSolverInfo().m_numIterations = params.solver_iterations;
   w.addTerrain(terrain, range->first, range->second, std::hypot(robot.length_m, robot.width_m));
   for (std::size_t i = 0; i < solids.size(); ++i) w.addSolid(solids[i], i);

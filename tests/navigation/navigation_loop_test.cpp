@@ -198,17 +198,21 @@ TEST(NavigationLoop, TheRecoveryBacksUpOnlyOverSeenValidGround) {
   const double r = setup.robot.footprint_radius_m;
   MaskLayer unseen = MaskLayer::Zero(g.size_x, g.size_y);
   const TerrainPlanningContext terrain(map, setup, unseen, 2.0);
-  EXPECT_TRUE(clearBehind(terrain, unseen, {1.5, 1.0, 0.0}, 0.15));
+  EXPECT_TRUE(clearBehind(terrain, map, {1.5, 1.0, 0.0}, 0.15));
   // 0.15 m back from 0.05 m beyond the edge plus the footprint radius: over the edge.
-  EXPECT_FALSE(clearBehind(terrain, unseen, {0.75 + r, 1.0, 0.0}, 0.15));
+  EXPECT_FALSE(clearBehind(terrain, map, {0.75 + r, 1.0, 0.0}, 0.15));
   // 0.05 m back from 0.35 m beyond it: clear.
-  EXPECT_TRUE(clearBehind(terrain, unseen, {1.05 + r, 1.0, 0.0}, 0.05));
+  EXPECT_TRUE(clearBehind(terrain, map, {1.05 + r, 1.0, 0.0}, 0.05));
   // Unseen ground behind counts as blocked, whatever the filled map guesses there.
+  ElevationMap live = map;
   for (int iy = 0; iy < g.size_y; ++iy)
     for (int ix = 0; ix < g.size_x; ++ix)
-      if (g.cellCenter({ix, iy}).x() < 1.45) unseen(ix, iy) = 1;
+      if (g.cellCenter({ix, iy}).x() < 1.45) {
+        unseen(ix, iy) = 1;
+        live.at(ix, iy) = std::nanf("");
+      }
   const TerrainPlanningContext partly_seen(map, setup, unseen, 2.0);
-  EXPECT_FALSE(clearBehind(partly_seen, unseen, {1.5, 1.0, 0.0}, 0.15));
+  EXPECT_FALSE(clearBehind(partly_seen, live, {1.5, 1.0, 0.0}, 0.15));
 }
 
 TEST(NavigationLoop, RejectsBadOptionsAndGoalsByName) {

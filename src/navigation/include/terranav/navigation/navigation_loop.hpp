@@ -169,10 +169,10 @@ NavigationResult navigate(const NavigationWorld& world, const Pose2& start, cons
 ElevationMap inpaintUnknown(const ElevationMap& map);
 
 /// Whether the robot can back up straight from `pose` by distance_m: every pose along the way
-/// (a quarter cell apart) lies on a cell the live map has seen (`unseen` == 0) and is valid on
-/// `terrain`. The loop's recovery backs up only then, as Nav2's BackUp checks its costmap, so it
-/// does not reverse off a drop it cannot see behind it.
-bool clearBehind(const TerrainPlanningContext& terrain, const MaskLayer& unseen, const Pose2& pose,
+/// (a quarter cell apart) lies on a cell the live map knows and is valid on `terrain` (the
+/// planner's model of that map). The loop's recovery backs up only then, as Nav2's BackUp checks
+/// its costmap, so it does not reverse off a drop it cannot see behind it.
+bool clearBehind(const TerrainPlanningContext& terrain, const ElevationMap& live, const Pose2& pose,
                  double distance_m);
 
 }  // namespace terranav
