@@ -237,11 +237,10 @@ std::string writePhysicsReport(const PhysicsResults& r, const PhysicsBenchOption
      << reading(r) << "\n## Step height\n\nThe highest step the robot drives up at 0.3 m/s "
      << "from flat ground (a static box, bisection): " << num(r.step.pass_rad, 4) << " m passed, "
      << num(r.step.fail_rad, 4) << " m stopped it (" << r.step.failure << "); its clearance is "
-     << r.robot.clearance_m << " m. The chassis nose, ahead of the front wheels, meets the "
-     << "wall first; with the wheels' friction on the chassis (mu "
+     << r.robot.clearance_m << " m, with the wheels' friction on the chassis (mu "
      << num(BulletRobotParams{}.chassis_friction * BulletRobotParams{}.friction, 1)
-     << ") the wheels push it up the wall. With a slippery chassis (mu "
-     << num(kSlipperyChassisFriction * BulletRobotParams{}.friction, 1)
+     << "). The chassis nose, ahead of the front wheels, meets the wall first. With a slippery "
+     << "chassis (mu " << num(kSlipperyChassisFriction * BulletRobotParams{}.friction, 1)
      << "): " << num(r.step_slippery_chassis.pass_rad, 4) << " m passed, "
      << num(r.step_slippery_chassis.fail_rad, 4) << " m stopped it ("
      << r.step_slippery_chassis.failure << ").\n";

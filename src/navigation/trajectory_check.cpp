@@ -50,14 +50,20 @@ std::string TrajectoryCheck::summary() const {
   std::string kinds;
   for (const auto& [kind, n] : counts)
     kinds += (kinds.empty() ? "" : ", ") + kind + (n > 1 ? " x" + std::to_string(n) : "");
-  char buf[160];
+  char buf[200];
   std::snprintf(buf, sizeof buf, "%s, %s; min force angle %.3f rad (%s edge) at t=%.1f s",
                 safe      ? "safe"
                 : reached ? "unsafe"
                           : "did not reach the end",
                 kinds.empty() ? "no events" : kinds.c_str(), min_stability_rad,
                 toString(min_stability_edge), min_stability_time_s);
-  return buf;
+  std::string out = buf;
+  if (first_unstable_edge) {
+    std::snprintf(buf, sizeof buf, "; unstable first over the %s edge at t=%.1f s",
+                  toString(*first_unstable_edge), first_unstable_time_s);
+    out += buf;
+  }
+  return out;
 }
 
 std::vector<ExecutedStability> executedStability(const std::vector<PoseSample3>& samples,
@@ -127,6 +133,10 @@ TrajectoryCheck checkTrajectory(const PlantWorld& world, const SpeedPath& trajec
       check.min_stability_edge = s.edge;
     }
     check.min_static_margin_rad = std::min(check.min_static_margin_rad, s.static_angle_rad);
+    if (s.angle_rad < 0.0 && !check.first_unstable_edge) {
+      check.first_unstable_edge = s.edge;
+      check.first_unstable_time_s = s.time_s;
+    }
   }
   return check;
 }

@@ -9,6 +9,7 @@
 #include <btBulletDynamicsCommon.h>
 
 #include "bullet_conversions.hpp"
+#include "driven_wheel_solver.hpp"
 #include "terranav/core/error.hpp"
 #include "terranav/robot/stability.hpp"
 #include "terranav/sim/wheel_ground_contact.hpp"
@@ -75,7 +76,7 @@ struct BulletWorld::Impl {
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
-  btSequentialImpulseConstraintSolver solver;
+  DrivenWheelSolver solver;  // Coulomb cones; drives the wheels
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
 
   // The heightfield's samples (unknown cells filled, the border run on), also for the tilt.
@@ -84,14 +85,13 @@ struct BulletWorld::Impl {
   WheelGroundCollision wheel_ground{terrain};  // the wheels' contacts with the heightfield
   std::unique_ptr<btHeightfieldTerrainShape> terrain_shape;
   std::unique_ptr<btBoxShape> chassis_shape;
-  std::unique_ptr<btCompoundShape> chassis_body_shape;  // the box, offset from the body's COM
-  double box_above_com_m = 0.0;                         // chassis box centre above its COM
   std::unique_ptr<btCylinderShape> wheel_shape;
+  std::unique_ptr<btCompoundShape> robot_shape;  // the chassis box and the four wheels
+  double box_above_com_m = 0.0;                  // chassis box centre above the robot's COM
   std::vector<std::unique_ptr<btBoxShape>> solid_shapes;
-  btRigidBody* chassis = nullptr;
+  btRigidBody* robot_body = nullptr;
   std::vector<std::unique_ptr<btDefaultMotionState>> motion_states;
-  std::vector<std::unique_ptr<btRigidBody>> bodies;        // terrain, solids, chassis, wheels
-  std::vector<std::unique_ptr<btHingeConstraint>> hinges;  // FL, FR, RL, RR
+  std::vector<std::unique_ptr<btRigidBody>> bodies;  // terrain, solids, robot
   BulletRobotParams params;
   double track_width_m = 0.0;
 
@@ -120,7 +120,6 @@ struct BulletWorld::Impl {
                         const std::vector<SolidBox>& solids) const;
 
   ~Impl() {
-    for (auto& h : hinges) world.removeConstraint(h.get());
     for (auto& b : bodies) world.removeRigidBody(b.get());
   }
 };
@@ -200,13 +199,12 @@ double BulletWorld::Impl::wheelClearance(const Eigen::Isometry3d& base, const Ro
 
 void BulletWorld::Impl::addRobot(const ElevationMap& map, const std::vector<SolidBox>& solids,
                                  const RobotParams& robot, const Pose2& start, double cell_ground) {
-  // Chassis box with its underside clearance_m above the wheels' contact plane; wheels at the
-  // corners of the wheel_base x track_width rectangle, axles along the chassis' y axis.
-  const double r = params.wheel_radius_m;
-  // The chassis body sits at its own centre of mass, which puts the robot's, wheels included, at
-  // robot.com_height_m; its box is offset from it.
-  const double chassis_z = chassisComHeight(robot, params);  // above the ground
-  box_above_com_m = chassisCentreHeight(robot) - chassis_z;
+  // One rigid body: the chassis box with its underside clearance_m above the wheels' contact
+  // plane, and the wheels at the corners of the wheel_base x track_width rectangle, axles along
+  // the body's y axis, driven by the solver. The body's frame sits at the robot's centre of mass,
+  // com_height_m above the contact plane.
+  const double r = params.wheel_radius_m, com = robot.com_height_m;
+  box_above_com_m = chassisCentreHeight(robot) - com;
   chassis_shape = std::make_unique<btBoxShape>(btVector3(btScalar(0.5 * robot.length_m),
                                                          btScalar(0.5 * robot.width_m),
                                                          btScalar(0.5 * robot.height_m)));
@@ -216,6 +214,37 @@ void BulletWorld::Impl::addRobot(const ElevationMap& map, const std::vector<Soli
   // their contacts; a few millimetres keep the contact geometry of the real parts.
   chassis_shape->setMargin(btScalar(0.002));
   wheel_shape->setMargin(btScalar(0.002));
+  robot_shape = std::make_unique<btCompoundShape>(false, 5);
+  btTransform child;
+  child.setIdentity();
+  child.setOrigin(btVector3(0, 0, btScalar(box_above_com_m)));
+  robot_shape->addChildShape(child, chassis_shape.get());
+  // Inertia about the robot's centre of mass (parallel axes; the layout is symmetric, so the
+  // axes are principal): the chassis a box with its own centre of mass chassisComHeight above
+  // the ground, the wheels solid cylinders.
+  const double mc = params.chassis_mass_kg, mw = params.wheel_mass_kg;
+  const double lx = robot.length_m, ly = robot.width_m, lz = robot.height_m;
+  const double dc = chassisComHeight(robot, params) - com;  // chassis COM above the robot's
+  const double db = box_above_com_m - dc;                   // box centre above the chassis COM
+  Eigen::Vector3d inertia(mc * ((ly * ly + lz * lz) / 12.0 + db * db + dc * dc),
+                          mc * ((lx * lx + lz * lz) / 12.0 + db * db + dc * dc),
+                          mc * (lx * lx + ly * ly) / 12.0);
+  const double w = params.wheel_width_m;
+  const Eigen::Vector3d wheel_own(mw * (3 * r * r + w * w) / 12.0, 0.5 * mw * r * r,
+                                  mw * (3 * r * r + w * w) / 12.0);
+  solver.wheels.body = nullptr;
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector2d xy = wheelPosition(robot, k);
+    const Eigen::Vector3d c(xy.x(), xy.y(), r - com);
+    inertia += wheel_own + mw * Eigen::Vector3d(c.y() * c.y() + c.z() * c.z(),
+                                                c.x() * c.x() + c.z() * c.z(),
+                                                c.x() * c.x() + c.y() * c.y());
+    child.setOrigin(toBt(c));
+    robot_shape->addChildShape(child, wheel_shape.get());
+    solver.wheels.child[static_cast<std::size_t>(k)] = k + 1;
+    solver.wheels.centre[static_cast<std::size_t>(k)] = toBt(c);
+  }
+  solver.wheels.max_rim_force_n = params.max_wheel_torque_nm / r;
   // The robot starts on the terrain's tangent plane at the start, its heading kept.
   const Eigen::Vector3d up = terrainNormal(map, start.position());
   const Eigen::Vector3d heading(std::cos(start.yaw), std::sin(start.yaw), 0.0);
@@ -229,30 +258,9 @@ void BulletWorld::Impl::addRobot(const ElevationMap& map, const std::vector<Soli
   // Resting, not dropped: the lowest wheel edge touches the ground or a solid's top. (A drop
   // of even 2 mm lands with a kick that tips a robot on a slope below its static limit.)
   base.translation() -= wheelClearance(base, robot, solids) * up;
-  btTransform box_in_body;
-  box_in_body.setIdentity();
-  box_in_body.setOrigin(btVector3(0, 0, btScalar(box_above_com_m)));
-  chassis_body_shape = std::make_unique<btCompoundShape>(false, 1);
-  chassis_body_shape->addChildShape(box_in_body, chassis_shape.get());
-  // A box's inertia about its centre, moved to the body's centre of mass (parallel axes).
-  const double m = params.chassis_mass_kg, d2 = box_above_com_m * box_above_com_m;
-  const double lx = robot.length_m, ly = robot.width_m, lz = robot.height_m;
-  const btVector3 inertia(btScalar(m * ((ly * ly + lz * lz) / 12.0 + d2)),
-                          btScalar(m * ((lx * lx + lz * lz) / 12.0 + d2)),
-                          btScalar(m * (lx * lx + ly * ly) / 12.0));
-  chassis = addBody(m, chassis_body_shape.get(), toBt(base * Eigen::Translation3d(0, 0, chassis_z)),
-                    inertia);
-  chassis->setFriction(btScalar(params.chassis_friction));
-  for (int k = 0; k < 4; ++k) {
-    const Eigen::Vector2d xy = wheelPosition(robot, k);
-    const double x = xy.x(), y = xy.y();
-    btRigidBody* wheel = addBody(params.wheel_mass_kg, wheel_shape.get(),
-                                 toBt(base * Eigen::Translation3d(x, y, r)));
-    hinges.push_back(std::make_unique<btHingeConstraint>(
-        *chassis, *wheel, btVector3(btScalar(x), btScalar(y), btScalar(r - chassis_z)),
-        btVector3(0, 0, 0), btVector3(0, 1, 0), btVector3(0, 1, 0)));
-    world.addConstraint(hinges.back().get(), true);  // no collisions chassis - wheel
-  }
+  robot_body = addBody(mc + 4 * mw, robot_shape.get(), toBt(base * Eigen::Translation3d(0, 0, com)),
+                       toBt(inertia));
+  solver.wheels.body = robot_body;
 }
 
 BulletWorld::BulletWorld(const ElevationMap& terrain, const RobotParams& robot, const Pose2& start,
@@ -272,10 +280,16 @@ BulletWorld::BulletWorld(const ElevationMap& terrain, const std::vector<SolidBox
                    "is off the map or on an unknown cell", toText(start.x) + "," + toText(start.y));
   Impl& w = *impl_;
   w.params = params;
-  w.track_width_m = robot.track_width_m;
+  // Skid steering: in a turn at rate w every wheel slides sideways at (wheel_base / 2) w, and
+  // with Coulomb friction the moment of the wheels' traction balances that side friction only
+  // when the two sides' speeds differ as for a track t + b^2 / t wide. Wheel speeds from that
+  // track give the commanded turn rate.
+  w.track_width_m =
+      robot.track_width_m + robot.wheel_base_m * robot.wheel_base_m / robot.track_width_m;
   w.wheel_ground.registerWith(w.dispatcher);
   w.world.setGravity(toBt(standardGravity()));
   w.world.getSolverInfo().m_numIterations = params.solver_iterations;
+  DrivenWheelSolver::configure(w.world.getSolverInfo());
   w.addTerrain(terrain, range->first, range->second, std::hypot(robot.length_m, robot.width_m));
   for (std::size_t i = 0; i < solids.size(); ++i) w.addSolid(solids[i], i);
   w.addRobot(terrain, solids, robot, start, *ground);
@@ -291,14 +305,10 @@ void BulletWorld::drive(const Twist& command, double duration_s) {
   Impl& w = *impl_;
   const double dt = w.params.time_step_s;
   const double half_track = 0.5 * w.track_width_m;
-  // Left wheels (y > 0) are on the inside of a counter-clockwise turn. The hinge motor turns
-  // the chassis relative to the wheel, so a wheel rolling forward (+y spin) is a negative target.
-  const double left = -(command.v - command.w * half_track) / w.params.wheel_radius_m;
-  const double right = -(command.v + command.w * half_track) / w.params.wheel_radius_m;
-  const btScalar impulse = btScalar(w.params.max_wheel_torque_nm * dt);
-  for (int k = 0; k < 4; ++k)
-    w.hinges[static_cast<std::size_t>(k)]->enableAngularMotor(
-        true, btScalar(k % 2 == 0 ? left : right), impulse);
+  // Left wheels (y > 0) are on the inside of a counter-clockwise turn.
+  const double left = (command.v - command.w * half_track) / w.params.wheel_radius_m;
+  const double right = (command.v + command.w * half_track) / w.params.wheel_radius_m;
+  for (std::size_t k = 0; k < 4; ++k) w.solver.wheels.spin_rad_s[k] = k % 2 == 0 ? left : right;
   const long steps = std::lround(duration_s / dt);
   ChassisSample sample;
   sample.command = command;
@@ -326,25 +336,29 @@ void BulletWorld::setGravity(const Eigen::Vector3d& gravity) {
 
 Eigen::Isometry3d BulletWorld::chassisPose() const {
   btTransform t;
-  impl_->chassis->getMotionState()->getWorldTransform(t);
+  impl_->robot_body->getMotionState()->getWorldTransform(t);
   return fromBt(t) * Eigen::Translation3d(0, 0, impl_->box_above_com_m);
 }
 
 Eigen::Vector3d BulletWorld::chassisVelocity() const {
-  return fromBt(impl_->chassis->getLinearVelocity());
+  return fromBt(impl_->robot_body->getLinearVelocity());
 }
 
 bool BulletWorld::chassisTouches() const {
   btDispatcher* dispatcher = impl_->world.getDispatcher();
-  const btCollisionObject* chassis = impl_->chassis;
+  const btCollisionObject* robot = impl_->robot_body;
   for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
     const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
-    const btCollisionObject* other = manifold->getBody0() == chassis   ? manifold->getBody1()
-                                     : manifold->getBody1() == chassis ? manifold->getBody0()
-                                                                       : nullptr;
+    const bool robot_first = manifold->getBody0() == robot;
+    const btCollisionObject* other = robot_first                     ? manifold->getBody1()
+                                     : manifold->getBody1() == robot ? manifold->getBody0()
+                                                                     : nullptr;
     if (other == nullptr || !other->isStaticObject()) continue;
-    for (int c = 0; c < manifold->getNumContacts(); ++c)
-      if (manifold->getContactPoint(c).getDistance() < btScalar(0.001)) return true;
+    for (int c = 0; c < manifold->getNumContacts(); ++c) {
+      const btManifoldPoint& point = manifold->getContactPoint(c);
+      const int child = robot_first ? point.m_index0 : point.m_index1;  // 0: the chassis box
+      if (child == 0 && point.getDistance() < btScalar(0.001)) return true;
+    }
   }
   return false;
 }

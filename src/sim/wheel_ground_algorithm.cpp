@@ -58,15 +58,18 @@ class WheelGroundAlgorithm : public btActivatingCollisionAlgorithm {
       const btVector3 on_a = toBt(c.point_on_wheel);
       const btVector3 normal = toBt(c.normal);
       const btVector3 on_b = on_a - normal * btScalar(c.distance_m);
-      btManifoldPoint point(pose.invXform(on_a), ground->getWorldTransform().invXform(on_b), normal,
-                            btScalar(c.distance_m));
+      // Local points in the collision objects' frames: the wheel may be a child of the robot's
+      // compound shape, and Bullet refreshes the manifold with the objects' transforms.
+      btManifoldPoint point(a->getWorldTransform().invXform(on_a),
+                            b->getWorldTransform().invXform(on_b), normal, btScalar(c.distance_m));
       point.m_positionWorldOnA = on_a;
       point.m_positionWorldOnB = on_b;
       point.m_combinedFriction = btManifoldResult::calculateCombinedFriction(a, b);
       point.m_combinedRestitution = btManifoldResult::calculateCombinedRestitution(a, b);
       point.m_combinedRollingFriction = btManifoldResult::calculateCombinedRollingFriction(a, b);
       point.m_combinedSpinningFriction = btManifoldResult::calculateCombinedSpinningFriction(a, b);
-      point.m_index0 = edge;
+      point.m_partId0 = edge;
+      point.m_index0 = wheel->m_index;  // the wheel's child index in a compound, else -1
       if (slot >= 0)
         manifold_->replaceContactPoint(point, slot);
       else
@@ -86,7 +89,7 @@ class WheelGroundAlgorithm : public btActivatingCollisionAlgorithm {
  private:
   int slotOf(int edge) const {
     for (int i = 0; i < manifold_->getNumContacts(); ++i)
-      if (manifold_->getContactPoint(i).m_index0 == edge) return i;
+      if (manifold_->getContactPoint(i).m_partId0 == edge) return i;
     return -1;
   }
 

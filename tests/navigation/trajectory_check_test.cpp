@@ -66,7 +66,8 @@ TEST(CheckTrajectory, DrivingDownATooSteepRampTipsTheRobot) {
   EXPECT_TRUE(has(c, SimEventKind::kTipped)) << c.summary();
   EXPECT_FALSE(c.safe);
   EXPECT_LT(c.min_stability_rad, 0.0) << c.summary();
-  EXPECT_EQ(c.min_stability_edge, SupportEdge::kFront) << c.summary();
+  ASSERT_TRUE(c.first_unstable_edge.has_value()) << c.summary();
+  EXPECT_EQ(*c.first_unstable_edge, SupportEdge::kFront) << c.summary();  // it tips nose first
 }
 
 TEST(CheckTrajectory, TimedPosesGiveSpeedsAndBadInputIsRefused) {

@@ -51,5 +51,27 @@ TEST(BulletSlope, BrakedNoseDownhillItStandsOnTheSteepRampAndSlidesOnlyWhenSlipp
   EXPECT_GT(sliding.planarPose().x, 0.0);
 }
 
+TEST(BulletSlope, BrakedWheelsHoldUpToTheFrictionConeInEveryDirection) {
+  // A slippery robot (mu 0.25: it slides at atan(0.25) = 0.245 rad) on a tilt table whose
+  // downhill lies ahead, diagonal or to the side. Coulomb's friction is a cone: the same limit in
+  // every direction. (Friction clamped per row would hold the diagonal up to atan(0.25 sqrt 2)
+  // = 0.34 rad.)
+  BulletRobotParams slippery;
+  slippery.friction = 0.5;  // 0.25 combined
+  for (const double direction : {0.0, M_PI / 4, M_PI / 2})
+    for (const double slope : {0.2, 0.3}) {
+      BulletWorld w(test::planeMap(0.0, 0.0), simRobot(), {0.0, 0.0, 0.0}, slippery);
+      w.setGravity(9.81 * Eigen::Vector3d(std::sin(slope) * std::cos(direction),
+                                          std::sin(slope) * std::sin(direction), -std::cos(slope)));
+      w.drive({0.0, 0.0}, 2.0);
+      const double moved = w.planarPose().position().norm();
+      if (slope < std::atan(0.25))
+        EXPECT_LT(moved, 0.01) << "direction " << direction << ", slope " << slope;
+      else
+        EXPECT_GT(moved, 0.1) << "direction " << direction << ", slope " << slope;
+      EXPECT_FALSE(w.tippedOver());
+    }
+}
+
 }  // namespace
 }  // namespace terranav

@@ -46,8 +46,9 @@ TEST(BulletWorld, DrivesForwardAndTurnsLikeTheCommands) {
   BulletWorld turning(plane(0.0, 0.0), robot, {0.0, 0.0, 0.0});
   turning.drive({0.0, 1.0}, 1.0);
   const Pose2 turned = turning.planarPose();
-  EXPECT_GT(turned.yaw, 0.3);  // counter-clockwise; four skidding wheels turn slower than 1 rad/s
-  EXPECT_LT(turned.yaw, 1.2);
+  // Counter-clockwise at the commanded rate: the wheel speeds allow for the skidding wheels
+  // (without that, four wheels sliding sideways turn at 1 / (1 + (b / t)^2) = 0.77 of it).
+  EXPECT_NEAR(turned.yaw, 1.0, 0.1);
   EXPECT_NEAR(turned.x, 0.0, 0.05);
 }
 

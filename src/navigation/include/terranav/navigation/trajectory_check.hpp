@@ -6,6 +6,7 @@
 // acceleration, and the executed 3D trajectory. It goes through the Bullet plant, so no Bullet
 // type leaves src/sim.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,8 +59,12 @@ struct TrajectoryCheck {
   double min_stability_time_s = 0.0;         ///< when it happened
   SupportEdge min_stability_edge = SupportEdge::kFront;
   double min_static_margin_rad = 0.0;  ///< min of the static margin over the executed states
+  /// The edge over which the force angle first went below zero, and when: the way the robot
+  /// started to tip (the minimum may come later, from a robot tumbling on).
+  std::optional<SupportEdge> first_unstable_edge;
+  double first_unstable_time_s = 0.0;
 
-  /// One line: outcome, events by kind, the minimum stability and when.
+  /// One line: outcome, events by kind, the minimum stability and when, the first unstable edge.
   std::string summary() const;
 };
 

@@ -1,14 +1,20 @@
 #pragma once
 // Rigid-body simulation of the four-wheel differential-drive robot on a terrain, in Bullet: the
-// elevation map as a btHeightfieldTerrainShape, the chassis a box, the wheels cylinders on hinge
-// motors with a torque limit, a fixed step of 1/240 s and 50 solver iterations, a fresh world per
-// BulletWorld. The wheels touch the heightfield at their rim edges (wheel_ground_contact.hpp),
-// not through Bullet's triangle contacts, whose points behind the axle or with tilted normals
-// made the robot tip 0.07-0.17 rad before its static limit. The robot starts resting on the
-// ground, its lowest wheel edge touching it. Static boxes give bricks, ledges and platforms their
-// vertical walls (the heightfield alone would make each a ramp one cell wide). It confirms the
-// analytic tip-over margin (tip_over.hpp) and drives the robot with the same (v, w) commands as the
-// kinematic simulator. Bullet types stay in the .cpp files.
+// elevation map as a btHeightfieldTerrainShape, the robot one rigid body (a box chassis and four
+// cylinder wheels in a compound shape), a fixed step of 1/240 s and 30 solver iterations, a fresh
+// world per BulletWorld. The wheels are velocity-controlled with a torque limit: the solver makes
+// each wheel contact stick to the ground at the wheel's surface speed, up to the motor's force
+// along the rolling direction, and solves each contact's friction as Coulomb's cone
+// (driven_wheel_solver.hpp). Separate wheel bodies on hinge motors needed 50 iterations and
+// more, the chassis-wheel mass ratio slowing the solver, and Bullet's one friction row per contact
+// let them skid-steer where Coulomb friction would not. The wheels touch the heightfield at their
+// rim edges (wheel_ground_contact.hpp), not through Bullet's triangle contacts, whose points
+// behind the axle or with tilted normals made the robot tip 0.07-0.17 rad before its static
+// limit. The robot starts resting on the ground, its lowest wheel edge touching it. Static boxes
+// give bricks, ledges and platforms their vertical walls (the heightfield alone would make each a
+// ramp one cell wide). It confirms the analytic tip-over margin (tip_over.hpp) and drives the
+// robot with the same (v, w) commands as the kinematic simulator. Bullet types stay in the .cpp
+// files.
 
 #include <cmath>
 #include <memory>
@@ -24,19 +30,18 @@
 
 namespace terranav {
 
-/// What Bullet needs beyond RobotParams: masses, wheels, motors, friction.
+/// What Bullet needs beyond RobotParams: masses, wheels, motors, friction, solver.
 struct BulletRobotParams {
   double chassis_mass_kg = 2.0;
-  double wheel_mass_kg = 0.1;
+  double wheel_mass_kg = 0.1;  ///< each; part of the robot's one rigid body
   double wheel_radius_m = 0.04;
   double wheel_width_m = 0.03;
   double max_wheel_torque_nm = 0.5;  ///< per wheel motor
   double friction = 2.0;             ///< wheels and terrain (Bullet multiplies the two)
-  /// The chassis against the terrain and the solids; by default the wheels' rubber. A chassis
-  /// with that grip pushes its nose up a step's wall (results/physics: step height).
+  /// The chassis against the terrain and the solids; by default the wheels' rubber.
   double chassis_friction = 2.0;
   double time_step_s = 1.0 / 240.0;
-  int solver_iterations = 50;
+  int solver_iterations = 30;
 
   /// Throws InputError naming source and key for non-positive or non-finite values.
   void validate(const char* source = "bullet robot") const;
