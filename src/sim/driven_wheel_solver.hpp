@@ -29,8 +29,9 @@ struct DrivenWheels {
 ///   robot creep sideways.
 /// - A wheel's contacts stick to the ground at the wheel's surface speed (the friction rows'
 ///   target velocity), the rolling row's force limited by the wheel's motor: a velocity-
-///   controlled wheel of negligible mass, without separate wheel bodies and hinges, whose
-///   chassis-wheel mass ratio made the solver converge slowly.
+///   controlled wheel whose spin inertia is left out (its mass moves with the body), without
+///   separate wheel bodies and hinges, whose chassis-wheel mass ratio made the solver converge
+///   slowly.
 /// Needs the modes set by configure; supports what the Bullet world uses (no rolling friction,
 /// no randomised or interleaved order, no obsolete constraints).
 class DrivenWheelSolver : public btSequentialImpulseConstraintSolver {
