@@ -52,6 +52,25 @@ TEST(BulletWorld, DrivesForwardAndTurnsLikeTheCommands) {
   EXPECT_NEAR(turned.x, 0.0, 0.05);
 }
 
+TEST(BulletWorld, ArcsFollowTheCommandedTurnRate) {
+  // Skid steering at 0.25 m/s on three turn rates: after 3 s the robot is within 5 cm of the
+  // exact arc and its heading within 10 % of the commanded turn. (With the wheel speeds of the
+  // plain track, four sliding wheels turn at 1 / (1 + (b / t)^2) = 0.77 of it: 0.23 m off at
+  // 1 rad/s.)
+  const RobotParams robot;
+  const double v = 0.25, duration = 3.0;
+  for (const double w : {0.1, 0.3, 1.0}) {
+    BulletWorld world(plane(0.0, 0.0), robot, {-1.0, 0.0, 0.0});
+    world.drive({v, w}, duration);
+    const double yaw = w * duration;
+    const Eigen::Vector2d arc(-1.0 + v / w * std::sin(yaw), v / w * (1.0 - std::cos(yaw)));
+    const Pose2 end = world.planarPose();
+    EXPECT_LT((end.position() - arc).norm(), 0.05) << "turn rate " << w;
+    EXPECT_NEAR(end.yaw, yaw, 0.1 * yaw) << "turn rate " << w;
+    EXPECT_FALSE(world.tippedOver());
+  }
+}
+
 TEST(BulletWorld, AtTheMapsEdgeTheRobotLeavesTheMapWithoutFallingOff) {
   // The ground runs on past the border, as the kinematic side reads the map: driven over the
   // edge, the robot stays level and reports leaving the map (with a cliff at the edge its front
