@@ -219,6 +219,8 @@ void BulletWorld::Impl::addRobot(const ElevationMap& map, const std::vector<Soli
   child.setIdentity();
   child.setOrigin(btVector3(0, 0, btScalar(box_above_com_m)));
   robot_shape->addChildShape(child, chassis_shape.get());
+  solver.robot.chassis_child = robot_shape->getNumChildShapes() - 1;
+  solver.robot.chassis_friction = params.chassis_friction;
   // Inertia about the robot's centre of mass (parallel axes; the layout is symmetric, so the
   // axes are principal): the chassis a box with its own centre of mass chassisComHeight above
   // the ground, the wheels solid cylinders.
@@ -232,7 +234,6 @@ void BulletWorld::Impl::addRobot(const ElevationMap& map, const std::vector<Soli
   const double w = params.wheel_width_m;
   const Eigen::Vector3d wheel_own(mw * (3 * r * r + w * w) / 12.0, 0.5 * mw * r * r,
                                   mw * (3 * r * r + w * w) / 12.0);
-  solver.wheels.body = nullptr;
   for (int k = 0; k < 4; ++k) {
     const Eigen::Vector2d xy = wheelPosition(robot, k);
     const Eigen::Vector3d c(xy.x(), xy.y(), r - com);
@@ -241,10 +242,10 @@ void BulletWorld::Impl::addRobot(const ElevationMap& map, const std::vector<Soli
                                                 c.x() * c.x() + c.y() * c.y());
     child.setOrigin(toBt(c));
     robot_shape->addChildShape(child, wheel_shape.get());
-    solver.wheels.child[static_cast<std::size_t>(k)] = k + 1;
-    solver.wheels.centre[static_cast<std::size_t>(k)] = toBt(c);
+    solver.robot.wheel_child[static_cast<std::size_t>(k)] = robot_shape->getNumChildShapes() - 1;
+    solver.robot.centre[static_cast<std::size_t>(k)] = toBt(c);
   }
-  solver.wheels.max_rim_force_n = params.max_wheel_torque_nm / r;
+  solver.robot.max_rim_force_n = params.max_wheel_torque_nm / r;
   // The robot starts on the terrain's tangent plane at the start, its heading kept.
   const Eigen::Vector3d up = terrainNormal(map, start.position());
   const Eigen::Vector3d heading(std::cos(start.yaw), std::sin(start.yaw), 0.0);
@@ -260,7 +261,7 @@ void BulletWorld::Impl::addRobot(const ElevationMap& map, const std::vector<Soli
   base.translation() -= wheelClearance(base, robot, solids) * up;
   robot_body = addBody(mc + 4 * mw, robot_shape.get(), toBt(base * Eigen::Translation3d(0, 0, com)),
                        toBt(inertia));
-  solver.wheels.body = robot_body;
+  solver.robot.body = robot_body;
 }
 
 BulletWorld::BulletWorld(const ElevationMap& terrain, const RobotParams& robot, const Pose2& start,
@@ -308,7 +309,7 @@ void BulletWorld::drive(const Twist& command, double duration_s) {
   // Left wheels (y > 0) are on the inside of a counter-clockwise turn.
   const double left = (command.v - command.w * half_track) / w.params.wheel_radius_m;
   const double right = (command.v + command.w * half_track) / w.params.wheel_radius_m;
-  for (std::size_t k = 0; k < 4; ++k) w.solver.wheels.spin_rad_s[k] = k % 2 == 0 ? left : right;
+  for (std::size_t k = 0; k < 4; ++k) w.solver.robot.spin_rad_s[k] = k % 2 == 0 ? left : right;
   const long steps = std::lround(duration_s / dt);
   ChassisSample sample;
   sample.command = command;
@@ -356,8 +357,9 @@ bool BulletWorld::chassisTouches() const {
     if (other == nullptr || !other->isStaticObject()) continue;
     for (int c = 0; c < manifold->getNumContacts(); ++c) {
       const btManifoldPoint& point = manifold->getContactPoint(c);
-      const int child = robot_first ? point.m_index0 : point.m_index1;  // 0: the chassis box
-      if (child == 0 && point.getDistance() < btScalar(0.001)) return true;
+      const int child = robot_first ? point.m_index0 : point.m_index1;
+      if (child == impl_->solver.robot.chassis_child && point.getDistance() < btScalar(0.001))
+        return true;
     }
   }
   return false;

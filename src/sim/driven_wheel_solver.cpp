@@ -26,26 +26,37 @@ void DrivenWheelSolver::configure(btContactSolverInfo& info) {
 
 void DrivenWheelSolver::convertContacts(btPersistentManifold** manifolds, int num_manifolds,
                                         const btContactSolverInfo& info) {
+  driven_points_.clear();
+  if (robot.body != nullptr) prepareRobotContacts(manifolds, num_manifolds);
+  btSequentialImpulseConstraintSolver::convertContacts(manifolds, num_manifolds, info);
+}
+
+void DrivenWheelSolver::prepareRobotContacts(btPersistentManifold** manifolds, int num_manifolds) {
   // A wheel's contact sticks where the ground moves at the wheel's surface velocity relative to
   // the body, omega axle x (p - centre); its first friction row rolls (perpendicular to the axle),
   // the second slides sideways.
-  driven_points_.clear();
   std::array<int, 4> contacts_of{};
-  const btTransform& pose = wheels.body ? wheels.body->getWorldTransform() : btTransform();
+  const btTransform& pose = robot.body->getWorldTransform();
+  const btVector3 axle = pose.getBasis() * robot.axle;
   for (int m = 0; m < num_manifolds; ++m) {
     btPersistentManifold* manifold = manifolds[m];
-    const bool robot_a = manifold->getBody0() == wheels.body;
-    const bool robot_b = !robot_a && manifold->getBody1() == wheels.body;
+    const bool robot_a = manifold->getBody0() == robot.body;
+    const bool robot_b = !robot_a && manifold->getBody1() == robot.body;
+    const btCollisionObject* other = robot_a ? manifold->getBody1() : manifold->getBody0();
     for (int i = 0; i < manifold->getNumContacts(); ++i) {
       btManifoldPoint& cp = manifold->getContactPoint(i);
       cp.m_contactPointFlags &= ~BT_CONTACT_FLAG_LATERAL_FRICTION_INITIALIZED;
       if (!(robot_a || robot_b) || cp.getDistance() > manifold->getContactProcessingThreshold())
         continue;
       const int child = robot_a ? cp.m_index0 : cp.m_index1;
-      const auto wheel = std::find(wheels.child.begin(), wheels.child.end(), child);
-      if (wheel == wheels.child.end()) continue;
-      const auto k = static_cast<std::size_t>(wheel - wheels.child.begin());
-      const btVector3 axle = pose.getBasis() * wheels.axle;
+      if (child == robot.chassis_child) {  // as btManifoldResult combines, with its clamp
+        cp.m_combinedFriction =
+            std::min(btScalar(robot.chassis_friction) * other->getFriction(), btScalar(10));
+        continue;
+      }
+      const auto wheel = std::find(robot.wheel_child.begin(), robot.wheel_child.end(), child);
+      if (wheel == robot.wheel_child.end()) continue;
+      const auto k = static_cast<std::size_t>(wheel - robot.wheel_child.begin());
       const btVector3& normal = cp.m_normalWorldOnB;
       btVector3 rolling = axle.cross(normal);
       if (rolling.length2() < btScalar(1e-6)) continue;  // the wheel's side face: plain friction
@@ -53,7 +64,7 @@ void DrivenWheelSolver::convertContacts(btPersistentManifold** manifolds, int nu
       const btVector3 side = normal.cross(rolling);
       const btVector3 on_robot = robot_a ? cp.getPositionWorldOnA() : cp.getPositionWorldOnB();
       const btVector3 surface =
-          btScalar(wheels.spin_rad_s[k]) * axle.cross(on_robot - pose * wheels.centre[k]);
+          btScalar(robot.spin_rad_s[k]) * axle.cross(on_robot - pose * robot.centre[k]);
       // Friction rows target dir . (v_A - v_B); sticking means v_robot + surface = 0.
       const btScalar sign = robot_a ? btScalar(-1) : btScalar(1);
       cp.m_lateralFrictionDir1 = rolling;
@@ -68,8 +79,7 @@ void DrivenWheelSolver::convertContacts(btPersistentManifold** manifolds, int nu
   }
   // The motor's force is shared by the wheel's contacts.
   for (DrivenPoint& d : driven_points_)
-    d.rolling_limit = btScalar(wheels.max_rim_force_n / contacts_of[d.wheel]);
-  btSequentialImpulseConstraintSolver::convertContacts(manifolds, num_manifolds, info);
+    d.rolling_limit = btScalar(robot.max_rim_force_n / contacts_of[d.wheel]);
 }
 
 btScalar DrivenWheelSolver::solveGroupCacheFriendlySetup(

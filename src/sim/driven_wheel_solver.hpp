@@ -10,18 +10,21 @@
 
 namespace terranav {
 
-/// The robot's wheels as the solver drives them: children of one rigid body's compound shape,
-/// each spinning at a commanded rate relative to the body up to a motor force at its rim.
-struct DrivenWheels {
+/// The robot as the solver sees it: one rigid body whose compound shape holds the chassis and
+/// the wheels, each wheel spinning at a commanded rate relative to the body up to a motor force
+/// at its rim, and the chassis with a friction coefficient of its own (Bullet gives a body one).
+struct DrivenRobot {
   const btCollisionObject* body = nullptr;
-  std::array<int, 4> child{};          ///< compound child index of each wheel
+  std::array<int, 4> wheel_child{};    ///< compound child index of each wheel
   std::array<btVector3, 4> centre{};   ///< wheel centres in the body frame
   btVector3 axle{0, 1, 0};             ///< spin axis in the body frame (+ spin rolls forward)
   std::array<double, 4> spin_rad_s{};  ///< commanded spin; 0 holds the wheel (brakes)
   double max_rim_force_n = 0.0;        ///< motor torque / wheel radius
+  int chassis_child = 0;               ///< compound child index of the chassis
+  double chassis_friction = 0.0;       ///< multiplied by the other body's, as Bullet combines
 };
 
-/// btSequentialImpulseConstraintSolver with two changes for a wheeled robot:
+/// btSequentialImpulseConstraintSolver with three changes for a wheeled robot:
 /// - Each contact's two friction rows are solved as one block, their impulse the point of the
 ///   circle of radius mu N nearest the sticking impulse in the contact's own mass metric
 ///   (so the slip is opposite to the friction, Coulomb's law). Bullet's own rigid solver clamps
@@ -32,6 +35,7 @@ struct DrivenWheels {
 ///   controlled wheel whose spin inertia is left out (its mass moves with the body), without
 ///   separate wheel bodies and hinges, whose chassis-wheel mass ratio made the solver converge
 ///   slowly.
+/// - The chassis' contacts take the chassis' friction, not the body's (the wheels').
 /// Needs the modes set by configure; supports what the Bullet world uses (no rolling friction,
 /// no randomised or interleaved order, no obsolete constraints).
 class DrivenWheelSolver : public btSequentialImpulseConstraintSolver {
@@ -39,7 +43,7 @@ class DrivenWheelSolver : public btSequentialImpulseConstraintSolver {
   /// Sets the solver modes this solver needs on `info`.
   static void configure(btContactSolverInfo& info);
 
-  DrivenWheels wheels;
+  DrivenRobot robot;
 
  protected:
   void convertContacts(btPersistentManifold** manifolds, int num_manifolds,
@@ -55,6 +59,7 @@ class DrivenWheelSolver : public btSequentialImpulseConstraintSolver {
                                 const btContactSolverInfo& info, btIDebugDraw* debug) override;
 
  private:
+  void prepareRobotContacts(btPersistentManifold** manifolds, int num_manifolds);
   btScalar solveFrictionPair(btSolverConstraint& rolling, btSolverConstraint& side,
                              btScalar normal_impulse, btScalar rolling_limit);
 

@@ -36,8 +36,10 @@ struct Track {
     if (auto solid = solidOfBox(map, b, *ground, 0.005)) solids.push_back(*solid);
   }
   // Drives at v for duration_s from x = 0 facing +x.
-  std::unique_ptr<BulletWorld> drive(double v, double duration_s) const {
-    auto world = std::make_unique<BulletWorld>(map, solids, simRobot(), Pose2{0.0, 0.0, 0.0});
+  std::unique_ptr<BulletWorld> drive(double v, double duration_s,
+                                     const BulletRobotParams& params = {}) const {
+    auto world =
+        std::make_unique<BulletWorld>(map, solids, simRobot(), Pose2{0.0, 0.0, 0.0}, params);
     world->drive({v, 0.0}, duration_s);
     return world;
   }
@@ -74,6 +76,22 @@ TEST(BulletObstacles, TheLedgeAndThePitArePassed) {
   const auto through = pit.drive(0.3, 4.0);
   EXPECT_GT(through->planarPose().x, 1.0);
   EXPECT_FALSE(through->tippedOver());
+}
+
+TEST(BulletObstacles, TheChassisOwnFrictionDecidesWhetherItsNoseRidesUpAStep) {
+  // A 3.7 cm step, above the 2 cm clearance: the chassis nose meets the wall first. With the
+  // wheels' grip (mu 4) the nose jams against the wall; a slippery chassis (mu 0.1) slides up
+  // and the robot drives onto the step.
+  Track t;
+  t.box({{0.5, -0.3}, {1.5, 0.3}}, 0.037, HeightCombine::kMax);
+  ASSERT_EQ(t.solids.size(), 1u);
+  const auto grippy = t.drive(0.3, 4.0);
+  EXPECT_LT(grippy->planarPose().x, 0.5);  // its wheels still in front of the wall
+  BulletRobotParams slippery;
+  slippery.chassis_friction = 0.05;
+  const auto up = t.drive(0.3, 4.0, slippery);
+  EXPECT_GT(up->planarPose().x, 0.7);
+  EXPECT_NEAR(up->chassisPose().translation().z(), 0.037 + chassisCentreHeight(simRobot()), 0.02);
 }
 
 TEST(BulletObstacles, TheGentleRampIsClimbed) {
