@@ -31,5 +31,5 @@ for name in "${scenarios[@]}"; do
   "$terranav" render "scenarios/$name.yaml" -o "$out/$name.png" --tasks --untraversable
 done
 
-"$terranav" bench table1 --output results/table1 "$@"
+"$terranav" bench table1 --replay-bullet --output results/table1 "$@"
 echo "run: terrain summaries and figures in $out/, Table 1 in results/table1/table1.md"

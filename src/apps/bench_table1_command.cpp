@@ -52,6 +52,9 @@ void addBenchTable1Command(CLI::App& app, const std::vector<std::string>& comman
   cmd->add_flag("--no-figures", state->no_figures, "Do not write the PNG figures");
   cmd->add_option("--plant", state->plant, "kinematic (the authors' protocol) or bullet")
       ->capture_default_str();
+  cmd->add_flag("--replay-bullet", state->options.replay_bullet,
+                "Kinematic plant: replay each success's executed trajectory on the Bullet robot "
+                "(checkTrajectory) and report it physically safe or not");
   cmd->callback([state, command_line] {
     Table1Options options = state->options;
     options.resume = !state->no_resume;

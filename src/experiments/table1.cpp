@@ -17,6 +17,7 @@
 #include "terranav/core/error.hpp"
 #include "terranav/core/text_hash.hpp"
 #include "terranav/experiments/result_store.hpp"
+#include "terranav/navigation/trajectory_check.hpp"
 #include "terranav/planners/global/global_planner.hpp"
 
 namespace terranav {
@@ -98,6 +99,7 @@ Fingerprint pairFingerprint(const PairContext& pc, const Table1Options& o) {
   // Kinematic fingerprints stay as they were, so earlier stores resume.
   if (o.plant != PlantKind::kKinematic) fp.add("plant", toString(o.plant));
   if (o.reference != "line") fp.add("reference", o.reference);
+  if (o.replay_bullet) fp.add("replay", "bullet");
   return fp;
 }
 
@@ -114,7 +116,7 @@ std::vector<Job> makeJobs(const std::vector<std::unique_ptr<PairContext>>& pairs
       fp.add("task", task.str());
       const std::string suffix =
           (o.plant == PlantKind::kKinematic ? "" : std::string("_") + toString(o.plant)) +
-          (o.reference == "line" ? "" : "_" + o.reference);
+          (o.reference == "line" ? "" : "_" + o.reference) + (o.replay_bullet ? "_replay" : "");
       jobs.push_back({pc.get(), &t,
                       std::string(pc->map->spec->id) + "_" + pc->method->id + "_" +
                           std::to_string(t.id) + suffix,
@@ -122,6 +124,16 @@ std::vector<Job> makeJobs(const std::vector<std::unique_ptr<PairContext>>& pairs
     }
   }
   return jobs;
+}
+
+// A success of the kinematic plant, driven again by the Bullet robot along its executed
+// trajectory: the replay's events and whether it reached the end go into the record.
+void replayInBullet(const MapContext& mc, const FollowResult& f, double dt, TaskRecord& r) {
+  const TrajectoryCheck check =
+      checkTrajectory({&mc.map, &mc.solids, &mc.robot}, timedPoses(f.trajectory, dt));
+  for (const SimEvent& e : check.events)
+    if (!r.hadEvent(toString(e.kind))) r.events.push_back(toString(e.kind));
+  r.replay_reached = check.reached;
 }
 
 // Runs one job and stores its record.
@@ -155,6 +167,7 @@ TaskRecord runJob(const Job& job, const Table1Options& options, const ResultStor
     throw InputError(mc.input_files.front() + ": " + e.what());
   }
   TaskRecord r = makeRecord(job.pair->map->spec->id, job.pair->method->id, job.task->id, f);
+  if (options.replay_bullet && r.reached()) replayInBullet(mc, f, options.follow.dt, r);
   store.save(job.key, job.fingerprint, serialize(r));
   return r;
 }

@@ -18,9 +18,13 @@ bool TaskRecord::hadEvent(const std::string& kind) const {
   return std::find(events.begin(), events.end(), kind) != events.end();
 }
 
+bool TaskRecord::physicallyJudged() const {
+  return plant == PlantKind::kBullet || replay_reached.has_value();
+}
+
 bool TaskRecord::physicallySafe() const {
-  return plant == PlantKind::kBullet && reached() && !hadEvent("tipped") && !hadEvent("slid") &&
-         !hadEvent("stuck") && !hadEvent("left_map");
+  return physicallyJudged() && reached() && replay_reached.value_or(true) && !hadEvent("tipped") &&
+         !hadEvent("slid") && !hadEvent("stuck") && !hadEvent("left_map");
 }
 
 double percentile(std::vector<double> v, double q) {
@@ -51,7 +55,7 @@ std::string csvRow(const TaskRecord& r) {
     << r.steps << ',' << r.sim_time_s << ',' << r.path_length_m << ',' << r.final_distance_m << ','
     << r.unsafe_poses << ',' << (r.first_fault.empty() ? "-" : r.first_fault) << ','
     << r.all_collision_steps << ',' << toString(r.plant) << ','
-    << (r.plant == PlantKind::kBullet ? (r.physicallySafe() ? "1" : "0") : "-") << ',';
+    << (r.physicallyJudged() ? (r.physicallySafe() ? "1" : "0") : "-") << ',';
   for (std::size_t i = 0; i < r.events.size(); ++i) o << (i ? ";" : "") << r.events[i];
   if (r.events.empty()) o << '-';
   o << ',' << mean(r.control_time_s) * 1e3 << ',' << percentile(r.control_time_s, 0.95) * 1e3;
@@ -87,6 +91,12 @@ void parseRow(const std::vector<std::string>& f, const std::string& source, Task
   std::stringstream events(f[15]);
   for (std::string kind; std::getline(events, kind, ';');)
     if (kind != "-") r.events.push_back(kind);
+  // A kinematic row judged physically comes from a replay; unsafe without a failure event, it
+  // did not reach the trajectory's end.
+  if (r.plant == PlantKind::kKinematic && f[14] != "-") {
+    r.replay_reached = true;
+    if (f[14] == "0" && r.reached() && r.physicallySafe()) r.replay_reached = false;
+  }
 }
 
 }  // namespace

@@ -23,16 +23,22 @@ struct TaskRecord {
   std::string first_fault;
   int all_collision_steps = 0;
   PlantKind plant = PlantKind::kKinematic;
-  /// Kinds of the physical events the Bullet plant raised, in order of their first occurrence
-  /// (empty: none, or the kinematic plant).
+  /// Kinds of the physical events the Bullet plant (or the Bullet replay) raised, in order of
+  /// their first occurrence (empty: none, or the kinematic plant without a replay).
   std::vector<std::string> events;
+  /// Kinematic plant with a Bullet replay of a success: whether the replay reached the
+  /// trajectory's end (checkTrajectory's tracker); unset without a replay.
+  std::optional<bool> replay_reached;
   std::vector<double> control_time_s;
   Path trajectory;
   /// True when the task reached its goal.
   bool reached() const { return status == FollowStatus::kReached; }
   /// True when the run raised an event of this kind ("tipped", "slid", ...).
   bool hadEvent(const std::string& kind) const;
-  /// Bullet plant: reached, with no tipped, slid, stuck or left_map event on the way.
+  /// True when the run says anything physical: the Bullet plant, or a Bullet replay.
+  bool physicallyJudged() const;
+  /// Reached, with no tipped, slid, stuck or left_map event on the way (in the Bullet plant, or
+  /// in the Bullet replay, which must also reach the trajectory's end).
   bool physicallySafe() const;
 };
 

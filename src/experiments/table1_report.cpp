@@ -148,7 +148,12 @@ std::string tableHead(const Table1Options& o, const RunInfo& info) {
      << "margin, chassis clear of the terrain)."
      << (bullet ? " Physically safe: a success with no tipped, slid, stuck or left_map event in "
                   "Bullet (sim_events.hpp); chassis contact alone does not count."
-                : "")
+         : o.replay_bullet
+             ? " Physically safe: a success whose executed trajectory, replayed on the four-wheel "
+               "robot in Bullet (checkTrajectory: the pure-pursuit tracker at the trajectory's own "
+               "speeds, then braking), reaches its end with no tipped, slid, stuck or left_map "
+               "event (sim_events.hpp); chassis contact alone does not count."
+             : "")
      << " Methods: SR / ST = the authors' parameter sets "
      << "unchanged (scenarios/controllers/authors_*.yaml); SR+ / ST+ = tuned presets "
      << "(scenarios/controllers/terranav_*.yaml). Seed " << o.seed << ".\n\n"
@@ -184,9 +189,8 @@ std::string referenceCells(const MapContext& mc, const std::string& id,
 // One row of the table: method `id` on the map, over the records of that map.
 std::string tableRow(const MapContext& mc, const std::string& id,
                      const std::vector<const TaskRecord*>& of_map, const std::set<int>& both,
-                     const std::string& authors_dir) {
+                     const std::string& authors_dir, bool physical_column) {
   int n = 0, ok = 0, safe = 0, physical = 0, timeout = 0, stuck = 0, collision = 0, tipped = 0;
-  bool bullet = false;
   std::vector<double> lb, tb, lo, to, ct;
   for (const TaskRecord* r : of_map) {
     if (r->method != id) continue;
@@ -196,7 +200,6 @@ std::string tableRow(const MapContext& mc, const std::string& id,
     if (r->status == FollowStatus::kStuck) ++stuck;
     if (r->status == FollowStatus::kCollision) ++collision;
     if (r->status == FollowStatus::kTipped) ++tipped;
-    bullet = bullet || r->plant == PlantKind::kBullet;
     if (!r->reached()) continue;
     ++ok;
     if (r->safe) ++safe;
@@ -210,10 +213,10 @@ std::string tableRow(const MapContext& mc, const std::string& id,
   }
   std::ostringstream md;
   md << "| " << mc.spec->label << " | " << id << " | " << ok << "/" << n << " | " << safe << "/"
-     << n << " | " << (bullet ? std::to_string(physical) + "/" + std::to_string(n) : "-") << " | "
-     << timeout << "/" << stuck << "/" << collision << "/" << tipped << " | " << fmt(mean(lb))
-     << " | " << fmt(mean(tb)) << " | " << fmt(mean(lo)) << " | " << fmt(mean(to)) << " | "
-     << fmt(mean(ct) * 1e3, 3) << " | " << fmt(percentile(ct, 0.95) * 1e3, 3) << " | "
+     << n << " | " << (physical_column ? std::to_string(physical) + "/" + std::to_string(n) : "-")
+     << " | " << timeout << "/" << stuck << "/" << collision << "/" << tipped << " | "
+     << fmt(mean(lb)) << " | " << fmt(mean(tb)) << " | " << fmt(mean(lo)) << " | " << fmt(mean(to))
+     << " | " << fmt(mean(ct) * 1e3, 3) << " | " << fmt(percentile(ct, 0.95) * 1e3, 3) << " | "
      << referenceCells(mc, id, authors_dir) << " |\n";
   return md.str();
 }
@@ -233,11 +236,13 @@ void writeTasksAndConfig(const ReportInput& in) {
                               toYaml(pc->preset, pc->setup));
 }
 
-// Bullet plant: what the successes met physically, per map and method.
+// Bullet plant or replay: what the successes met physically, per map and method.
 std::string physicalTable(const ReportInput& in) {
   std::ostringstream md;
   md << "\n## Physically, in Bullet\n\nOf the runs that reach the goal under the protocol, how "
-        "many raised each event on the way (a run can raise several), and how many are "
+        "many raised each event on the way"
+     << (in.options->replay_bullet ? " of their Bullet replay" : "")
+     << " (a run can raise several), and how many are "
         "physically safe (none of tipped, slid, stuck, left_map); and the runs the robot ended "
         "by tipping over or leaving the map.\n\n"
      << "| map | method | successes | with tipped | with slid | with stuck | with chassis contact "
@@ -268,6 +273,7 @@ std::string writeReport(const ReportInput& in, const RunInfo& info) {
   const Table1Options& o = *in.options;
   writeTasksAndConfig(in);
   std::string md = tableHead(o, info);
+  const bool physical = o.plant == PlantKind::kBullet || o.replay_bullet;
   for (const auto& mc : *in.maps) {
     std::vector<const TaskRecord*> of_map;
     for (const TaskRecord* r : in.records)
@@ -277,11 +283,11 @@ std::string writeReport(const ReportInput& in, const RunInfo& info) {
     for (const TaskRecord* r : of_map)
       if (!r->reached()) both.erase(r->task);
     for (const std::string& id : *in.method_ids)
-      md += tableRow(*mc, id, of_map, both, o.authors_data_dir);
+      md += tableRow(*mc, id, of_map, both, o.authors_data_dir, physical);
     if (o.figures)
       writeFigure(*mc, of_map, *in.method_ids, o.output_dir + "/" + mc->spec->id + ".png");
   }
-  if (o.plant == PlantKind::kBullet) md += physicalTable(in);
+  if (physical) md += physicalTable(in);
   md +=
       "\nFiles: `tasks.csv` (one row per task: status, safety, plant, physical safety and "
       "events, length, time, control time), "

@@ -69,6 +69,11 @@ void Table1Options::validate() const {
   follow.validate("bench table1");
   TERRANAV_REQUIRE(reference == "line" || reference == "global", "bench table1", "--reference",
                    "must be line or global", reference);
+  TERRANAV_REQUIRE(!replay_bullet || plant == PlantKind::kKinematic, "bench table1",
+                   "--replay-bullet",
+                   "replays the kinematic plant's runs; with --plant bullet the "
+                   "runs are in Bullet already",
+                   toString(plant));
   for (const std::string& m : maps) table1::findMap(m);
   for (const std::string& m : methods) table1::findMethod(m);
 }

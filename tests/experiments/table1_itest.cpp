@@ -102,6 +102,44 @@ TEST(Table1, TheBulletPlantAddsPhysicalSafety) {
   fs::remove_all(dir);
 }
 
+TEST(Table1, AReplayInBulletJudgesTheKinematicSuccessesPhysically) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("terranav_table1_replay_itest_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  Table1Options o = smallRun(dir.string(), 2);
+  o.methods = {"SR"};
+  o.figures = false;
+  std::ostringstream progress;
+  const Table1Summary plain = runTable1(o, progress);
+  EXPECT_EQ(plain.markdown.find("## Physically, in Bullet"), std::string::npos);
+  o.replay_bullet = true;
+  const Table1Summary replayed = runTable1(o, progress);
+  EXPECT_EQ(replayed.computed, 2);  // not the plain runs read back
+  EXPECT_NE(replayed.markdown.find("replayed on the four-wheel robot in Bullet"),
+            std::string::npos);
+  EXPECT_NE(replayed.markdown.find("## Physically, in Bullet"), std::string::npos);
+  const std::string csv = readFile((dir / "tasks.csv").string());
+  // Every success is judged (1 or 0), and the plant stays kinematic.
+  std::stringstream rows(csv);
+  std::string row;
+  std::getline(rows, row);
+  int judged = 0;
+  while (std::getline(rows, row))
+    if (row.find(",reached,") != std::string::npos) {
+      EXPECT_TRUE(row.find(",kinematic,1,") != std::string::npos ||
+                  row.find(",kinematic,0,") != std::string::npos)
+          << row;
+      ++judged;
+    }
+  EXPECT_GT(judged, 0) << csv;
+  const Table1Summary again = runTable1(o, progress);
+  EXPECT_EQ(again.resumed, 2);
+  EXPECT_EQ(withoutTimes(readFile((dir / "tasks.csv").string())), withoutTimes(csv));
+  o.plant = PlantKind::kBullet;
+  EXPECT_THROW(o.validate(), InputError);
+  fs::remove_all(dir);
+}
+
 TEST(Table1, TheGlobalReferenceIsItsOwnJob) {
   const fs::path dir =
       fs::temp_directory_path() / ("terranav_table1_global_itest_" + std::to_string(::getpid()));

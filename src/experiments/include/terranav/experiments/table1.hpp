@@ -33,6 +33,10 @@ struct Table1Options {
   bool figures = true;  ///< write one PNG per map
   FollowOptions follow;
   PlantKind plant = PlantKind::kKinematic;  ///< the Bullet plant keys its jobs <...>_bullet
+  /// Kinematic plant: replay each success's executed trajectory on the Bullet robot
+  /// (checkTrajectory, at the trajectory's own speeds) and report it physically safe or not
+  /// (jobs keyed <...>_replay).
+  bool replay_bullet = false;
   /// "line": the authors' straight line to the goal; "global": a Theta* path on the map with the
   /// method's terrain costs, followed by its part ahead (jobs keyed <...>_global).
   std::string reference = "line";
