@@ -28,12 +28,15 @@ costs:
     slope_traversability: {enabled: true, cost_weight: 20, cost_power: 1, inflation_radius: 0.75}
     slope: {enabled: true, cost_weight: 10, cost_power: 1}
     roughness: {enabled: true, cost_weight: 1000, cost_power: 1}
+    step: {enabled: false, cost_weight: 500, cost_power: 1, critical_m: 0}
+    stability: {enabled: false, cost_weight: 10, cost_power: 1, min_margin_rad: 0}
+    variance: {enabled: false, cost_weight: 1000, cost_power: 1, critical_m: 0}
 terrain:
   sock_delta_m: 0.15
   sock_lambda: 5
   sock_alpha: 0.5
   unknown_is_traversable: false
-# robot mppi_disk (/work/main/scenarios/robots/mppi_disk.yaml), overrides: none
+# robot mppi_disk (scenarios/robots/mppi_disk.yaml), overrides: none
 robot:
   footprint_radius_m: 0.3
   length_m: 0.2
