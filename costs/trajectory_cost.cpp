@@ -85,18 +85,22 @@ void TrajectoryCost::accumulate(const RolloutBatch& batch, const CostContext& co
     step.yaw = batch.yaw.col(t).data();
     step.v = batch.v.col(t).data();
     step.w = batch.w.col(t).data();
-    for (int k = 0; k < samples; ++k) {
-      if (reference_mode) {
+    const float** rows = sc.rows.data();
+    if (reference_mode) {
+      for (int k = 0; k < samples; ++k) {
         float* r = sc.reference_rows.data() + static_cast<std::size_t>(k) * terrain_.stride();
         terrain_.referenceRow(step.x[k], step.y[k], r);
-        sc.rows[static_cast<std::size_t>(k)] = r;
-      } else {
-        sc.rows[static_cast<std::size_t>(k)] =
-            terrain_.row(terrain_.cellIndex(step.x[k], step.y[k]));
+        rows[k] = r;
       }
-      const float hit = sc.rows[static_cast<std::size_t>(k)][flag];
-      if (first_collision && hit > 0.0f && sc.collision[k] == 0.0f) (*first_collision)[k] = t;
-      sc.collision[k] = std::max(sc.collision[k], hit);
+    } else {
+      for (int k = 0; k < samples; ++k)
+        rows[k] = terrain_.row(terrain_.cellIndex(step.x[k], step.y[k]));
+    }
+    float* collision = sc.collision.data();
+    for (int k = 0; k < samples; ++k) {
+      const float hit = rows[k][flag];
+      if (first_collision && hit > 0.0f && collision[k] == 0.0f) (*first_collision)[k] = t;
+      collision[k] = std::max(collision[k], hit);
     }
     for (int i = 0; i < terms; ++i)
       terrain_.terms()[static_cast<std::size_t>(i)].model->accumulate(step, &sc.accumulators(0, i));

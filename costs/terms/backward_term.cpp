@@ -10,7 +10,13 @@ namespace {
 class BackwardTerm final : public CostTermModel {
  public:
   void accumulate(const StepView& s, float* acc) const override {
-    for (int k = 0; k < s.samples; ++k) acc[k] += kernels::backwardDistance(s.v[k], s.dt);
+    int k = 0;
+#if defined(__SSE2__)
+    for (; k + 4 <= s.samples; k += 4)
+      _mm_storeu_ps(acc + k,
+                    _mm_add_ps(_mm_loadu_ps(acc + k), kernels::backwardDistancex4(s.v + k, s.dt)));
+#endif
+    for (; k < s.samples; ++k) acc[k] += kernels::backwardDistance(s.v[k], s.dt);
   }
   double finish(float acc, const TrajectoryEnd&) const override { return acc; }
 };

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "terranav/core/error.hpp"
+#include "terranav/core/sincos.hpp"
 
 namespace terranav {
 
@@ -52,6 +53,7 @@ Twist DiffDriveModel::limit(const Twist& command, const Twist& previous, double 
 void DiffDriveModel::rollout(const Pose2& start, const Twist& current, double dt,
                              RolloutBatch& batch) const {
   const int steps = batch.steps();
+  const int samples = batch.samples();
   const float fdt = static_cast<float>(dt);
   const float v_lo = static_cast<float>(limits_.v_min_mps);
   const float v_hi = static_cast<float>(limits_.v_max_mps);
@@ -72,14 +74,25 @@ void DiffDriveModel::rollout(const Pose2& start, const Twist& current, double dt
     v = v.max(v_lo).min(v_hi);
     w = w.max(-w_hi).min(w_hi);
     // Unicycle, yaw first (authors' order); yaw is left unwrapped inside a rollout.
-    if (t == 0) {
+    if (t == 0)
       batch.yaw.col(0) = static_cast<float>(start.yaw) + w * fdt;
-      batch.x.col(0) = static_cast<float>(start.x) + v * batch.yaw.col(0).cos() * fdt;
-      batch.y.col(0) = static_cast<float>(start.y) + v * batch.yaw.col(0).sin() * fdt;
-    } else {
+    else
       batch.yaw.col(t) = batch.yaw.col(t - 1) + w * fdt;
-      batch.x.col(t) = batch.x.col(t - 1) + v * batch.yaw.col(t).cos() * fdt;
-      batch.y.col(t) = batch.y.col(t - 1) + v * batch.yaw.col(t).sin() * fdt;
+  }
+  // Then positions, with the heading's cosine and sine parked in the x and y columns they are
+  // added to (one fused pass, bit for bit Eigen's .cos() and .sin() assigned there).
+  for (int t = 0; t < steps; ++t) {
+    auto x = batch.x.col(t);
+    auto y = batch.y.col(t);
+    sinCosLikeEigen(batch.yaw.col(t).data(), samples, y.data(), eigenPacketSpan(y.data(), samples),
+                    x.data(), eigenPacketSpan(x.data(), samples));
+    const auto v = batch.v.col(t);
+    if (t == 0) {
+      x = static_cast<float>(start.x) + v * x * fdt;
+      y = static_cast<float>(start.y) + v * y * fdt;
+    } else {
+      x = batch.x.col(t - 1) + v * x * fdt;
+      y = batch.y.col(t - 1) + v * y * fdt;
     }
   }
 }

@@ -18,7 +18,7 @@ class RandomEngine {
 
   static constexpr result_type min() { return 0; }
   static constexpr result_type max() { return ~result_type{0}; }
-  result_type operator()();
+  result_type operator()() { return state_.next(); }
 
   /// Uniform double in [0, 1).
   double uniform() { return static_cast<double>((*this)() >> 11) * 0x1.0p-53; }
@@ -27,7 +27,24 @@ class RandomEngine {
   void fillNormal(Eigen::Ref<Eigen::ArrayXf> out);
 
  private:
-  std::uint64_t state_[4];
+  /// xoshiro256++'s state and step, inline so that bulk draws keep the state in registers.
+  struct State {
+    std::uint64_t s[4];
+    static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+    std::uint64_t next() {
+      const std::uint64_t result = rotl(s[0] + s[3], 23) + s[0];
+      const std::uint64_t t = s[1] << 17;
+      s[2] ^= s[0];
+      s[3] ^= s[1];
+      s[1] ^= s[2];
+      s[0] ^= s[3];
+      s[2] ^= t;
+      s[3] = rotl(s[3], 45);
+      return result;
+    }
+  };
+
+  State state_;
   Eigen::ArrayXf scratch_u1_, scratch_u2_;
 };
 

@@ -1,0 +1,141 @@
+#include "terranav/core/sincos.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Core>
+
+namespace terranav {
+namespace ei = Eigen::internal;
+
+EigenPacketSpan eigenPacketSpan(const float* dst, std::ptrdiff_t n) {
+  // Eigen's linear vectorised assignment: scalars up to the first aligned packet, whole packets,
+  // then scalars again (AssignEvaluator.h, LinearVectorizedTraversal).
+  constexpr std::ptrdiff_t kPacket = ei::packet_traits<float>::size;
+  if (kPacket == 1) return {n, n};
+  constexpr int kAlignment = kPacket * sizeof(float);  // Eigen aligns a packet to its size
+  const std::ptrdiff_t begin = ei::first_aligned<kAlignment>(dst, n);
+  return {begin, begin + (n - begin) / kPacket * kPacket};
+}
+
+#if defined(EIGEN_VECTORIZE_SSE2) && !defined(EIGEN_VECTORIZE_AVX) &&                 \
+    !defined(EIGEN_HAS_SINGLE_INSTRUCTION_MADD) && EIGEN_VERSION_AT_LEAST(3, 4, 0) && \
+    !EIGEN_VERSION_AT_LEAST(3, 4, 90)
+namespace {
+
+using Eigen::internal::Packet4f;
+using Eigen::internal::Packet4i;
+
+static_assert(ei::packet_traits<float>::HasSin && ei::packet_traits<float>::HasCos,
+              "the fused pass mirrors Eigen's packet sine and cosine (EIGEN_FAST_MATH)");
+
+struct SinCosPacket {
+  Packet4f s, c;
+};
+
+/// Eigen's huge-argument path: left to Eigen.
+__attribute__((noinline)) SinCosPacket hugeSinCos(const Packet4f& in) {
+  return {ei::psin(in), ei::pcos(in)};
+}
+
+/// Eigen 3.4's psincos_float without FMA, once for both results.
+EIGEN_ALWAYS_INLINE SinCosPacket packetSinCos(const Packet4f& in) {
+  const Packet4f x_abs = ei::pabs(in);
+  // Cosine's huge-argument threshold is the lower one.
+  if (EIGEN_PREDICT_FALSE(ei::predux_any(ei::pcmp_le(ei::pset1<Packet4f>(18838.f), x_abs))))
+    return hugeSinCos(in);
+  const Packet4f rounding_magic = ei::pset1<Packet4f>(12582912);
+  Packet4f y = ei::pmul(x_abs, ei::pset1<Packet4f>(0.636619746685028076171875f));
+  Packet4f y_round = ei::padd(y, rounding_magic);
+  EIGEN_OPTIMIZATION_BARRIER(y_round)
+  const Packet4i y_int = ei::preinterpret<Packet4i>(y_round);
+  y = ei::psub(y_round, rounding_magic);
+
+  Packet4f x = ei::pmadd(y, ei::pset1<Packet4f>(-1.5703125), x_abs);
+  EIGEN_OPTIMIZATION_BARRIER(x)
+  x = ei::pmadd(y, ei::pset1<Packet4f>(-0.000483989715576171875), x);
+  EIGEN_OPTIMIZATION_BARRIER(x)
+  x = ei::pmadd(y, ei::pset1<Packet4f>(1.62865035235881805419921875e-07), x);
+  x = ei::pmadd(y, ei::pset1<Packet4f>(5.5644315544167710640977020375430583953857421875e-11), x);
+
+  const Packet4f sign_mask = ei::pset1frombits<Packet4f>(0x80000000u);
+  const Packet4i one = ei::pset1<Packet4i>(1);
+  const Packet4f sin_sign = ei::pand(
+      ei::pxor(in, ei::preinterpret<Packet4f>(ei::plogical_shift_left<30>(y_int))), sign_mask);
+  const Packet4f cos_sign = ei::pand(
+      ei::preinterpret<Packet4f>(ei::plogical_shift_left<30>(ei::padd(y_int, one))), sign_mask);
+  const Packet4f poly_mask =
+      ei::preinterpret<Packet4f>(ei::pcmp_eq(ei::pand(y_int, one), ei::pzero(y_int)));
+
+  const Packet4f x2 = ei::pmul(x, x);
+  Packet4f y1 = ei::pset1<Packet4f>(2.4372266125283204019069671630859375e-05f);
+  y1 = ei::pmadd(y1, x2, ei::pset1<Packet4f>(-0.00138865201734006404876708984375f));
+  y1 = ei::pmadd(y1, x2, ei::pset1<Packet4f>(0.041666619479656219482421875f));
+  y1 = ei::pmadd(y1, x2, ei::pset1<Packet4f>(-0.5f));
+  y1 = ei::pmadd(y1, x2, ei::pset1<Packet4f>(1.f));
+  Packet4f y2 =
+      ei::pset1<Packet4f>(-0.0001959234114083702898469196984621021329076029360294342041015625f);
+  y2 = ei::pmadd(
+      y2, x2,
+      ei::pset1<Packet4f>(0.0083326873655616851693794799871284340042620897293090820312500000f));
+  y2 = ei::pmadd(
+      y2, x2,
+      ei::pset1<Packet4f>(-0.1666666203982298255503735617821803316473960876464843750000000000f));
+  y2 = ei::pmul(y2, x2);
+  y2 = ei::pmadd(y2, x, x);
+
+  return {ei::pxor(ei::pselect(poly_mask, y2, y1), sin_sign),
+          ei::pxor(ei::pselect(poly_mask, y1, y2), cos_sign)};
+}
+
+/// The block at i lane by lane, from a copy of its inputs (s or c may be x): a block Eigen would
+/// have split, or the tail.
+void sinCosBlockByLane(const float* x, std::ptrdiff_t i, std::ptrdiff_t n, float* s,
+                       EigenPacketSpan s_span, float* c, EigenPacketSpan c_span) {
+  alignas(16) float in[4] = {0.0f, 0.0f, 0.0f, 0.0f}, sv[4], cv[4];
+  const std::ptrdiff_t lanes = std::min<std::ptrdiff_t>(4, n - i);
+  std::copy(x + i, x + i + lanes, in);
+  const SinCosPacket p = packetSinCos(ei::pload<Packet4f>(in));
+  ei::pstore(sv, p.s);
+  ei::pstore(cv, p.c);
+  for (std::ptrdiff_t j = 0; j < lanes; ++j) {
+    s[i + j] = s_span.contains(i + j) ? sv[j] : std::sin(in[j]);
+    c[i + j] = c_span.contains(i + j) ? cv[j] : std::cos(in[j]);
+  }
+}
+
+}  // namespace
+
+void sinCosLikeEigen(const float* x, std::ptrdiff_t n, float* s, EigenPacketSpan s_span, float* c,
+                     EigenPacketSpan c_span) {
+  // Blocks of four from x[0]; those wholly inside both spans go as packets.
+  const std::ptrdiff_t lo = (std::max(s_span.begin, c_span.begin) + 3) / 4 * 4;
+  const std::ptrdiff_t hi = std::max(lo, std::min({s_span.end, c_span.end, n}) / 4 * 4);
+  for (std::ptrdiff_t i = 0; i < std::min(lo, n); i += 4)
+    sinCosBlockByLane(x, i, n, s, s_span, c, c_span);
+  for (std::ptrdiff_t i = lo; i < hi; i += 4) {
+    const SinCosPacket p = packetSinCos(ei::ploadu<Packet4f>(x + i));
+    ei::pstoreu(s + i, p.s);
+    ei::pstoreu(c + i, p.c);
+  }
+  for (std::ptrdiff_t i = hi; i < n; i += 4) sinCosBlockByLane(x, i, n, s, s_span, c, c_span);
+}
+
+#else
+
+void sinCosLikeEigen(const float* x, std::ptrdiff_t n, float* s, EigenPacketSpan, float* c,
+                     EigenPacketSpan) {
+  // Other packet widths or FMA: Eigen's own expressions (their split follows s and c here).
+  Eigen::Map<const Eigen::ArrayXf> in(x, n);
+  if (c == x) {
+    Eigen::Map<Eigen::ArrayXf>(s, n) = in.sin();
+    Eigen::Map<Eigen::ArrayXf>(c, n) = in.cos();
+  } else {
+    Eigen::Map<Eigen::ArrayXf>(c, n) = in.cos();
+    Eigen::Map<Eigen::ArrayXf>(s, n) = in.sin();
+  }
+}
+
+#endif
+
+}  // namespace terranav
