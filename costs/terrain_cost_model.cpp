@@ -6,6 +6,10 @@
 
 #include "terranav/core/error.hpp"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace terranav {
 
 namespace {
@@ -172,6 +176,31 @@ TerrainState TerrainCostModel::stateAt(double x, double y, TerrainEvaluation mod
     return off;
   }
   return evaluate(inputsAt(cell->ix, cell->iy, x, y, mode), map_.isKnown(cell->ix, cell->iy));
+}
+
+void TerrainCostModel::rowsAt(const float* x, const float* y, int n, const float** rows) const {
+  int k = 0;
+#if defined(__SSE2__)
+  // cellIndex four states at a time: the same float operations and comparisons (ordered, so a
+  // NaN is off the map) and the same truncation; SSE2 has no 32-bit multiply, so the row
+  // offset is taken in the scalar loop that forms the pointers.
+  const __m128 ox = _mm_set1_ps(origin_x_), oy = _mm_set1_ps(origin_y_);
+  const __m128 inv = _mm_set1_ps(inv_resolution_);
+  const __m128 sx = _mm_set1_ps(size_x_f_), sy = _mm_set1_ps(size_y_f_), zero = _mm_setzero_ps();
+  alignas(16) std::int32_t ix[4], iy[4], inside[4];
+  for (; k + 4 <= n; k += 4) {
+    const __m128 fx = _mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(x + k), ox), inv);
+    const __m128 fy = _mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(y + k), oy), inv);
+    const __m128 in = _mm_and_ps(_mm_and_ps(_mm_cmpge_ps(fx, zero), _mm_cmpge_ps(fy, zero)),
+                                 _mm_and_ps(_mm_cmplt_ps(fx, sx), _mm_cmplt_ps(fy, sy)));
+    _mm_store_si128(reinterpret_cast<__m128i*>(ix), _mm_cvttps_epi32(fx));
+    _mm_store_si128(reinterpret_cast<__m128i*>(iy), _mm_cvttps_epi32(fy));
+    _mm_store_si128(reinterpret_cast<__m128i*>(inside), _mm_castps_si128(in));
+    for (int j = 0; j < 4; ++j)
+      rows[k + j] = row(inside[j] ? ix[j] + size_x_ * iy[j] : off_map_index_);
+  }
+#endif
+  for (; k < n; ++k) rows[k] = row(cellIndex(x[k], y[k]));
 }
 
 void TerrainCostModel::referenceRow(float x, float y, float* out) const {

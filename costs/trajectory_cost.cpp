@@ -93,8 +93,7 @@ void TrajectoryCost::accumulate(const RolloutBatch& batch, const CostContext& co
         rows[k] = r;
       }
     } else {
-      for (int k = 0; k < samples; ++k)
-        rows[k] = terrain_.row(terrain_.cellIndex(step.x[k], step.y[k]));
+      terrain_.rowsAt(step.x, step.y, samples, rows);
     }
     float* collision = sc.collision.data();
     for (int k = 0; k < samples; ++k) {

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "terranav/core/error.hpp"
-#include "terranav/core/sincos.hpp"
+#include "terranav/core/eigen_packet_math.hpp"
 
 namespace terranav {
 

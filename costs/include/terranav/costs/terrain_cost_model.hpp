@@ -96,6 +96,8 @@ class TerrainCostModel {
   const float* row(std::int32_t index) const {
     return table_.data() + static_cast<std::size_t>(index) * stride_;
   }
+  /// rows[k] = row(cellIndex(x[k], y[k])) for k < n.
+  void rowsAt(const float* x, const float* y, int n, const float** rows) const;
   /// Floats per row (terrain terms + 1); the collision flag sits at stride() - 1.
   int stride() const { return stride_; }
   std::int32_t offMapIndex() const { return off_map_index_; }

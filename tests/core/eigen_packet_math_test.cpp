@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "terranav/core/eigen_packet_math.hpp"
 #include "terranav/core/random.hpp"
-#include "terranav/core/sincos.hpp"
 
 namespace terranav {
 namespace {
@@ -114,6 +114,44 @@ TEST(SinCosLikeEigen, MayOverwriteItsInput) {
     ASSERT_EQ(bits(s[i]), bits(s_ref[i])) << i;
     ASSERT_EQ(bits(x[i]), bits(c_ref[i])) << i;
   }
+}
+
+TEST(LogLikeEigen, EqualsEigensLogOnEveryBoxMullerInput) {
+  // Every u1 fillNormal draws: (k + 1) 2^-24 for k < 2^24.
+  constexpr int kCount = 1 << 24;
+  Eigen::ArrayXf u(kCount), eigen_log(kCount), ours(kCount);
+  for (int k = 0; k < kCount; ++k) u[k] = static_cast<float>(k + 1) * 0x1.0p-24f;
+  eigen_log = u.log();
+  logLikeEigen(u.data(), kCount, ours.data(), eigenPacketSpan(eigen_log.data(), kCount));
+  int differing = 0;
+  for (int k = 0; k < kCount; ++k) differing += bits(ours[k]) != bits(eigen_log[k]);
+  EXPECT_EQ(differing, 0);
+}
+
+TEST(LogLikeEigen, EqualsEigensLogForSpecialValuesAndEveryDestinationAlignment) {
+  std::vector<float> inputs = hardInputs();
+  // Negative, zero, denormal and non-finite lanes, alone and beside normal ones.
+  for (const float v : {-1.0f, -0.0f, 0.0f, 1e-40f, std::numeric_limits<float>::min(), 0.5f, 1.0f,
+                        3e38f, std::numeric_limits<float>::infinity()})
+    inputs.push_back(v);
+  RandomEngine rng(5);
+  for (int i = 0; i < 2000; ++i)
+    inputs.push_back(
+        static_cast<float>(std::ldexp(rng.uniform() + 0.5, static_cast<int>(rng() % 200) - 100)));
+  const std::ptrdiff_t total = static_cast<std::ptrdiff_t>(inputs.size());
+  Eigen::ArrayXf buf(total + 4);
+  std::vector<float> ours(inputs.size());
+  for (std::ptrdiff_t n : {std::ptrdiff_t{1}, std::ptrdiff_t{5}, std::ptrdiff_t{11}, total})
+    for (std::ptrdiff_t start = 0; start + n <= total; start += n)
+      for (int off = 0; off < 4; ++off) {
+        const float* x = inputs.data() + start;
+        float* dst = buf.data() + off;
+        Eigen::Map<Eigen::ArrayXf>(dst, n) = Eigen::Map<const Eigen::ArrayXf>(x, n).log();
+        logLikeEigen(x, n, ours.data(), eigenPacketSpan(dst, n));
+        for (std::ptrdiff_t i = 0; i < n; ++i)
+          ASSERT_EQ(bits(ours[static_cast<std::size_t>(i)]), bits(dst[i]))
+              << "log(" << x[i] << "), n " << n << ", element " << i << ", offset " << off;
+      }
 }
 
 /// fillNormal as it was written before the fused pass: Box-Muller over Eigen expressions.
