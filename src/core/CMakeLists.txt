@@ -10,3 +10,9 @@ add_custom_target(terranav_build_id
   COMMENT "Recording the source revision")
 target_sources(terranav_core PRIVATE ${_build_id_cpp})
 add_dependencies(terranav_core terranav_build_id)
+
+# The AVX2 packet kernels (eigen_packet_math_avx2.cpp) are built for AVX2 without FMA, in a
+# translation unit of their own, and run only on CPUs that have AVX2.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND NOT TERRANAV_NATIVE)
+  set_source_files_properties(eigen_packet_math_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
+endif()

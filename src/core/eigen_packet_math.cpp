@@ -1,10 +1,13 @@
 #include "terranav/core/eigen_packet_math.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
 #include <Eigen/Core>
+
+#include "eigen_packet_math_avx2.hpp"
 
 namespace terranav {
 namespace ei = Eigen::internal;
@@ -17,6 +20,24 @@ EigenPacketSpan eigenPacketSpan(const float* dst, std::ptrdiff_t n) {
   constexpr int kAlignment = kPacket * sizeof(float);  // Eigen aligns a packet to its size
   const std::ptrdiff_t begin = ei::first_aligned<kAlignment>(dst, n);
   return {begin, begin + (n - begin) / kPacket * kPacket};
+}
+
+namespace {
+
+bool cpuHasAvx2() {
+#if defined(__x86_64__) && defined(__GNUC__)
+  return __builtin_cpu_supports("avx2");
+#else
+  return false;
+#endif
+}
+
+std::atomic<bool> g_avx2_enabled{cpuHasAvx2()};
+
+}  // namespace
+
+bool useAvx2PacketMath(bool enabled) {
+  return g_avx2_enabled.exchange(enabled && cpuHasAvx2(), std::memory_order_relaxed);
 }
 
 #if defined(EIGEN_VECTORIZE_SSE2) && !defined(EIGEN_VECTORIZE_AVX) &&                 \
@@ -154,12 +175,16 @@ EIGEN_ALWAYS_INLINE Packet4f packetLog(const Packet4f& in) {
 
 void sinCosLikeEigen(const float* x, std::ptrdiff_t n, float* s, EigenPacketSpan s_span, float* c,
                      EigenPacketSpan c_span) {
-  // Blocks of four from x[0]; those wholly inside both spans go as packets.
+  const bool avx2 = g_avx2_enabled.load(std::memory_order_relaxed);
+  // Blocks of four from x[0]; those wholly inside both spans go as packets (eight at a time
+  // with AVX2).
   const std::ptrdiff_t lo = (std::max(s_span.begin, c_span.begin) + 3) / 4 * 4;
   const std::ptrdiff_t hi = std::max(lo, std::min({s_span.end, c_span.end, n}) / 4 * 4);
   for (std::ptrdiff_t i = 0; i < std::min(lo, n); i += 4)
     sinCosBlockByLane(x, i, n, s, s_span, c, c_span);
   for (std::ptrdiff_t i = lo; i < hi; i += 4) {
+    if (avx2) i += avx2::sinCos(x + i, (hi - i) / 8 * 8, s + i, c + i);
+    if (i >= hi) break;
     const SinCosPacket p = packetSinCos(ei::ploadu<Packet4f>(x + i));
     ei::pstoreu(s + i, p.s);
     ei::pstoreu(c + i, p.c);
@@ -168,9 +193,14 @@ void sinCosLikeEigen(const float* x, std::ptrdiff_t n, float* s, EigenPacketSpan
 }
 
 void logLikeEigen(const float* x, std::ptrdiff_t n, float* out, EigenPacketSpan span) {
+  const bool avx2 = g_avx2_enabled.load(std::memory_order_relaxed);
   std::ptrdiff_t i = 0;
   for (; i < std::min(span.begin, n); ++i) out[i] = std::log(x[i]);
-  for (; i + 4 <= span.end; i += 4) ei::pstoreu(out + i, packetLog(ei::ploadu<Packet4f>(x + i)));
+  for (; i + 4 <= span.end; i += 4) {
+    if (avx2) i += avx2::log(x + i, (span.end - i) / 8 * 8, out + i);
+    if (i + 4 > span.end) break;
+    ei::pstoreu(out + i, packetLog(ei::ploadu<Packet4f>(x + i)));
+  }
   for (; i < n; ++i) out[i] = std::log(x[i]);
 }
 

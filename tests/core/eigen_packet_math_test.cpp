@@ -1,4 +1,4 @@
-// The fused sine and cosine reproduce Eigen's .sin() and .cos() bit for bit, and the normal
+// The exact packet kernels reproduce Eigen's .sin(), .cos() and .log() bit for bit, and the
 // draws built on them reproduce the plain Eigen formulation (every seeded result depends on it).
 
 #include <cmath>
@@ -69,7 +69,22 @@ std::vector<float> hardInputs() {
   return v;
 }
 
-TEST(SinCosLikeEigen, EqualsEigensSinAndCosForEveryDestinationAlignment) {
+/// Every test runs with four-lane (SSE2) packets and, where the CPU has AVX2, eight-lane ones.
+class EigenPacketMath : public ::testing::TestWithParam<bool> {
+ protected:
+  void SetUp() override { previous_ = useAvx2PacketMath(GetParam()); }
+  void TearDown() override { useAvx2PacketMath(previous_); }
+
+ private:
+  bool previous_ = false;
+};
+
+INSTANTIATE_TEST_SUITE_P(PacketWidths, EigenPacketMath, ::testing::Values(false, true),
+                         [](const ::testing::TestParamInfo<bool>& p) {
+                           return p.param ? "Avx2WhereAvailable" : "Sse2";
+                         });
+
+TEST_P(EigenPacketMath, SinCosEqualsEigensSinAndCosForEveryDestinationAlignment) {
   const std::vector<float> inputs = hardInputs();
   // Destinations at every float offset from a 16-byte boundary, every length up to 3 packets
   // past a boundary, and the whole input set.
@@ -102,7 +117,7 @@ TEST(SinCosLikeEigen, EqualsEigensSinAndCosForEveryDestinationAlignment) {
   EXPECT_GT(compared, 10000);
 }
 
-TEST(SinCosLikeEigen, MayOverwriteItsInput) {
+TEST_P(EigenPacketMath, SinCosMayOverwriteItsInput) {
   std::vector<float> x = hardInputs();
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(x.size());
   std::vector<float> s(x.size()), s_ref(x.size()), c_ref(x.size());
@@ -116,7 +131,7 @@ TEST(SinCosLikeEigen, MayOverwriteItsInput) {
   }
 }
 
-TEST(LogLikeEigen, EqualsEigensLogOnEveryBoxMullerInput) {
+TEST_P(EigenPacketMath, LogEqualsEigensLogOnEveryBoxMullerInput) {
   // Every u1 fillNormal draws: (k + 1) 2^-24 for k < 2^24.
   constexpr int kCount = 1 << 24;
   Eigen::ArrayXf u(kCount), eigen_log(kCount), ours(kCount);
@@ -128,7 +143,7 @@ TEST(LogLikeEigen, EqualsEigensLogOnEveryBoxMullerInput) {
   EXPECT_EQ(differing, 0);
 }
 
-TEST(LogLikeEigen, EqualsEigensLogForSpecialValuesAndEveryDestinationAlignment) {
+TEST_P(EigenPacketMath, LogEqualsEigensLogForSpecialValuesAndEveryDestinationAlignment) {
   std::vector<float> inputs = hardInputs();
   // Negative, zero, denormal and non-finite lanes, alone and beside normal ones.
   for (const float v : {-1.0f, -0.0f, 0.0f, 1e-40f, std::numeric_limits<float>::min(), 0.5f, 1.0f,
@@ -170,7 +185,7 @@ void eigenBoxMuller(RandomEngine& rng, Eigen::Ref<Eigen::ArrayXf> out) {
   out.segment(half, pairs) = u1 * u2.sin();
 }
 
-TEST(RandomEngine, FillNormalEqualsThePlainEigenFormulationBitForBit) {
+TEST_P(EigenPacketMath, FillNormalEqualsThePlainEigenFormulationBitForBit) {
   RandomEngine fused(11), plain(11);
   Eigen::ArrayXf buf_a(1030), buf_b(1030);
   for (const Eigen::Index n : {1, 2, 3, 5, 8, 9, 200, 1001})

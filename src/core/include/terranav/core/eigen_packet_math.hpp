@@ -12,6 +12,8 @@
 // - Eigen's assignment loop computes some elements one at a time with std::sin, std::cos or
 //   std::log (those before the destination's first 16-byte boundary and after its last whole
 //   packet), so the caller names the destination each result would have been assigned to.
+// - on CPUs with AVX2 the packets go eight at a time (the same operations, no FMA, so the same
+//   bits: tests run both widths).
 // Builds where Eigen uses other packets (AVX, FMA, no SSE2) fall back to Eigen's expressions.
 
 #include <cstddef>
@@ -35,5 +37,9 @@ void sinCosLikeEigen(const float* x, std::ptrdiff_t n, float* s, EigenPacketSpan
 /// out[i] = log(x[i]) for i < n, with the bits of Eigen's `.log()` assigned over `span`. `out`
 /// may be `x`.
 void logLikeEigen(const float* x, std::ptrdiff_t n, float* out, EigenPacketSpan span);
+
+/// Lets the kernels use AVX2 where the CPU has it (the default) or not; returns the previous
+/// setting. For tests and comparisons: both give the same bits.
+bool useAvx2PacketMath(bool enabled);
 
 }  // namespace terranav
