@@ -1,11 +1,13 @@
 // MPPI speed: one control step at the authors' size (200 samples x 50 steps x 3 iterations) with
-// each cost function, one iteration at Nav2's reference size (2000 x 56), the floor of a bare
+// each cost function, one at Table 2's size (300 x 30 x 3) along a 3 m path of ten segments, one
+// iteration at Nav2's reference size (2000 x 56), the floor of a bare
 // rollout plus one map lookup per state, and the reference (literal per-state) evaluation mode.
 // Ratios are measured in this one run and printed after the table, with the build flags.
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <string>
@@ -54,8 +56,22 @@ CostParams costParams(TerrainMethod method, TerrainEvaluation evaluation) {
 const Pose2 kPose{4.5, 0.0, -3.05};
 const Pose2 kGoal{-4.5, -0.81, -3.05};
 
+/// The closed loop's reference (navigation_loop.cpp): the 3 m of a global path ahead, here ten
+/// segments bending south-west from the robot, ending at the local goal.
+Path pathAhead() {
+  Path p{kPose};
+  double heading = kPose.yaw;
+  for (int i = 0; i < 10; ++i) {
+    heading += 0.06;
+    p.push_back(
+        {p.back().x + 0.3 * std::cos(heading), p.back().y + 0.3 * std::sin(heading), heading});
+  }
+  return p;
+}
+
 void runControlStep(benchmark::State& state, TerrainMethod method, TerrainEvaluation evaluation,
-                    int samples, int steps, int iterations) {
+                    int samples, int steps, int iterations,
+                    const Path& reference = {kPose, kGoal}) {
   const World& w = world();
   const TerrainCostModel model(w.map, w.layers, costParams(method, evaluation));
   const TrajectoryCost cost(model);
@@ -64,9 +80,9 @@ void runControlStep(benchmark::State& state, TerrainMethod method, TerrainEvalua
   params.time_steps = steps;
   params.iteration_count = iterations;
   MppiController controller(cost, params);
-  const Path reference{kPose, kGoal};
   for (auto _ : state) {
-    const MppiCommand c = controller.computeCommand(kPose, Twist{0.3, 0.0}, reference, kGoal);
+    const MppiCommand c =
+        controller.computeCommand(kPose, Twist{0.3, 0.0}, reference, reference.back());
     benchmark::DoNotOptimize(c.twist.v);
   }
   state.counters["sample_steps"] = static_cast<double>(samples) * steps * iterations;
@@ -78,6 +94,11 @@ void BM_ControlStepAuthorsSR(benchmark::State& s) {
 void BM_ControlStepAuthorsST(benchmark::State& s) {
   runControlStep(s, TerrainMethod::kSlopeTraversability, TerrainEvaluation::kPrecomputed, 200, 50,
                  3);
+}
+/// Table 2's size (300 x 30 x 3) following a global path, as MPPI-SR does in the closed loop.
+void BM_ControlStepTable2PathSR(benchmark::State& s) {
+  runControlStep(s, TerrainMethod::kSlopeRoughness, TerrainEvaluation::kPrecomputed, 300, 30, 3,
+                 pathAhead());
 }
 void BM_IterationNav2SizeSR(benchmark::State& s) {
   runControlStep(s, TerrainMethod::kSlopeRoughness, TerrainEvaluation::kPrecomputed, 2000, 56, 1);
@@ -117,6 +138,7 @@ void BM_BareRolloutPlusLookup(benchmark::State& state) {
 
 BENCHMARK(BM_ControlStepAuthorsSR)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ControlStepAuthorsST)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ControlStepTable2PathSR)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_IterationNav2SizeSR)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BareRolloutPlusLookup)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ControlStepAuthorsSRReference)->Unit(benchmark::kMicrosecond)->MinTime(1.0);
@@ -167,9 +189,15 @@ void printRatios(const CapturingReporter& reporter) {
   for (const auto& [ref, pre] : modes)
     if (have(ref) && have(pre))
       std::printf("ratio %s / %s: %.0fx (expect >= 50x)\n", ref, pre, t.at(ref) / t.at(pre));
-  if (have("BM_ControlStepAuthorsSR"))
-    std::printf("control step at the authors' size (SR): %.3f ms (target <= 1 ms)\n",
-                t.at("BM_ControlStepAuthorsSR") / 1e3);
+  for (const char* n : {"BM_ControlStepAuthorsSR", "BM_ControlStepAuthorsST"})
+    if (have(n))
+      std::printf("control step at the authors' size (%s): %.3f ms (target <= 0.3 ms)\n",
+                  n + std::strlen("BM_ControlStepAuthors"), t.at(n) / 1e3);
+  if (have("BM_ControlStepTable2PathSR"))
+    std::printf(
+        "control step at Table 2's size along a path (SR): %.3f ms, %.0fx below the "
+        "paper's 21 ms (target >= 100x)\n",
+        t.at("BM_ControlStepTable2PathSR") / 1e3, 21e3 / t.at("BM_ControlStepTable2PathSR"));
 }
 
 }  // namespace

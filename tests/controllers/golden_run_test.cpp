@@ -2,7 +2,8 @@
 // on an analytic map are compared with rows checked in here. The sqrts that decide results are
 // exact (core/exact_math.hpp) rather than Eigen's fast rsqrtps path, whose bits differ between
 // CPU vendors; a change of these numbers means a result-deciding computation changed, on
-// purpose or not.
+// purpose or not. Both run with the packet kernels four lanes wide and, where the CPU has AVX2,
+// eight (core/eigen_packet_math.hpp), which must give the same bits.
 
 #include <cmath>
 #include <cstdio>
@@ -10,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/packet_widths.hpp"
+#include "terranav/core/eigen_packet_math.hpp"
 #include "terranav/core/random.hpp"
 #include "terranav/costs/terrain_cost_model.hpp"
 #include "terranav/costs/trajectory_cost.hpp"
@@ -25,7 +28,10 @@ std::string hex(double v) {
   return buf;
 }
 
-TEST(GoldenRun, NormalDrawsAreBitExact) {
+using GoldenRun = PacketWidthTest;
+INSTANTIATE_TEST_SUITE_P(PacketWidths, GoldenRun, ::testing::Values(false, true), packetWidthName);
+
+TEST_P(GoldenRun, NormalDrawsAreBitExact) {
   RandomEngine rng(2024);
   Eigen::ArrayXf x(8);
   rng.fillNormal(x);
@@ -34,7 +40,7 @@ TEST(GoldenRun, NormalDrawsAreBitExact) {
   for (int i = 0; i < 8; ++i) EXPECT_EQ(x[i], expected[i]) << i << ": " << hex(x[i]);
 }
 
-TEST(GoldenRun, ShortMppiRunOnAConeIsBitExact) {
+TEST_P(GoldenRun, ShortMppiRunOnAConeIsBitExact) {
   GridGeometry g;
   g.origin = {-3.0, -3.0};
   g.resolution = 0.05;

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/packet_widths.hpp"
 #include "terranav/core/eigen_packet_math.hpp"
 #include "terranav/core/random.hpp"
 
@@ -69,20 +70,9 @@ std::vector<float> hardInputs() {
   return v;
 }
 
-/// Every test runs with four-lane (SSE2) packets and, where the CPU has AVX2, eight-lane ones.
-class EigenPacketMath : public ::testing::TestWithParam<bool> {
- protected:
-  void SetUp() override { previous_ = useAvx2PacketMath(GetParam()); }
-  void TearDown() override { useAvx2PacketMath(previous_); }
-
- private:
-  bool previous_ = false;
-};
-
+using EigenPacketMath = PacketWidthTest;
 INSTANTIATE_TEST_SUITE_P(PacketWidths, EigenPacketMath, ::testing::Values(false, true),
-                         [](const ::testing::TestParamInfo<bool>& p) {
-                           return p.param ? "Avx2WhereAvailable" : "Sse2";
-                         });
+                         packetWidthName);
 
 TEST_P(EigenPacketMath, SinCosEqualsEigensSinAndCosForEveryDestinationAlignment) {
   const std::vector<float> inputs = hardInputs();
