@@ -9,18 +9,14 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/float_bits.hpp"
+
 #include "../support/packet_widths.hpp"
 #include "terranav/core/eigen_packet_math.hpp"
 #include "terranav/core/random.hpp"
 
 namespace terranav {
 namespace {
-
-std::uint32_t bits(float f) {
-  std::uint32_t b;
-  std::memcpy(&b, &f, sizeof b);
-  return b;
-}
 
 /// Zero, signs, quadrant edges and their neighbours, the huge-argument thresholds, inf and NaN,
 /// then uniform draws over a few ranges.
@@ -60,8 +56,8 @@ std::vector<float> hardInputs() {
     s = x.sin();
     c = x.cos();
     for (Eigen::Index i = 4; i + 4 < x.size(); ++i)
-      if (found < 200 &&
-          (bits(s[i]) != bits(std::sin(x[i])) || bits(c[i]) != bits(std::cos(x[i])))) {
+      if (found < 200 && (floatBits(s[i]) != floatBits(std::sin(x[i])) ||
+                          floatBits(c[i]) != floatBits(std::cos(x[i])))) {
         v.push_back(x[i]);
         ++found;
       }
@@ -92,9 +88,9 @@ TEST_P(EigenPacketMath, SinCosEqualsEigensSinAndCosForEveryDestinationAlignment)
         std::vector<float> s(static_cast<std::size_t>(n)), c(static_cast<std::size_t>(n));
         sinCosLikeEigen(x, n, s.data(), eigenPacketSpan(es, n), c.data(), eigenPacketSpan(ec, n));
         for (std::ptrdiff_t i = 0; i < n; ++i) {
-          ASSERT_EQ(bits(s[static_cast<std::size_t>(i)]), bits(es[i]))
+          ASSERT_EQ(floatBits(s[static_cast<std::size_t>(i)]), floatBits(es[i]))
               << "sin(" << x[i] << "), n " << n << ", element " << i << ", offset " << s_off;
-          ASSERT_EQ(bits(c[static_cast<std::size_t>(i)]), bits(ec[i]))
+          ASSERT_EQ(floatBits(c[static_cast<std::size_t>(i)]), floatBits(ec[i]))
               << "cos(" << x[i] << "), n " << n << ", element " << i << ", offset " << c_off;
           ++compared;
         }
@@ -116,8 +112,8 @@ TEST_P(EigenPacketMath, SinCosMayOverwriteItsInput) {
   sinCosLikeEigen(x.data(), n, s.data(), eigenPacketSpan(s_ref.data(), n), x.data(),
                   eigenPacketSpan(s_ref.data() + 1, n));
   for (std::size_t i = 0; i < x.size(); ++i) {
-    ASSERT_EQ(bits(s[i]), bits(s_ref[i])) << i;
-    ASSERT_EQ(bits(x[i]), bits(c_ref[i])) << i;
+    ASSERT_EQ(floatBits(s[i]), floatBits(s_ref[i])) << i;
+    ASSERT_EQ(floatBits(x[i]), floatBits(c_ref[i])) << i;
   }
 }
 
@@ -129,7 +125,7 @@ TEST_P(EigenPacketMath, LogEqualsEigensLogOnEveryBoxMullerInput) {
   eigen_log = u.log();
   logLikeEigen(u.data(), kCount, ours.data(), eigenPacketSpan(eigen_log.data(), kCount));
   int differing = 0;
-  for (int k = 0; k < kCount; ++k) differing += bits(ours[k]) != bits(eigen_log[k]);
+  for (int k = 0; k < kCount; ++k) differing += floatBits(ours[k]) != floatBits(eigen_log[k]);
   EXPECT_EQ(differing, 0);
 }
 
@@ -154,7 +150,7 @@ TEST_P(EigenPacketMath, LogEqualsEigensLogForSpecialValuesAndEveryDestinationAli
         Eigen::Map<Eigen::ArrayXf>(dst, n) = Eigen::Map<const Eigen::ArrayXf>(x, n).log();
         logLikeEigen(x, n, ours.data(), eigenPacketSpan(dst, n));
         for (std::ptrdiff_t i = 0; i < n; ++i)
-          ASSERT_EQ(bits(ours[static_cast<std::size_t>(i)]), bits(dst[i]))
+          ASSERT_EQ(floatBits(ours[static_cast<std::size_t>(i)]), floatBits(dst[i]))
               << "log(" << x[i] << "), n " << n << ", element " << i << ", offset " << off;
       }
 }
@@ -184,7 +180,8 @@ TEST_P(EigenPacketMath, FillNormalEqualsThePlainEigenFormulationBitForBit) {
       fused.fillNormal(a);
       eigenBoxMuller(plain, b);
       for (Eigen::Index i = 0; i < n; ++i)
-        ASSERT_EQ(bits(a[i]), bits(b[i])) << "n " << n << ", offset " << offset << ", draw " << i;
+        ASSERT_EQ(floatBits(a[i]), floatBits(b[i]))
+            << "n " << n << ", offset " << offset << ", draw " << i;
     }
   EXPECT_EQ(fused(), plain());  // and the engines are in the same state afterwards
 }

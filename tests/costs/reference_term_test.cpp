@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/float_bits.hpp"
+
 #include "terranav/core/random.hpp"
 #include "terranav/costs/cost_params.hpp"
 #include "terranav/costs/cost_term.hpp"
@@ -19,12 +21,6 @@
 
 namespace terranav {
 namespace {
-
-std::uint32_t bits(float f) {
-  std::uint32_t b;
-  std::memcpy(&b, &f, sizeof b);
-  return b;
-}
 
 std::unique_ptr<CostTermModel> referenceModel() {
   for (const TermRegistration& t : CostTermRegistry::builtin().terms())
@@ -99,7 +95,7 @@ TEST(ReferenceTerm, SkippingFarSegmentsGivesTheSumsOfTakingEverySegment) {
                                         x[k], y[k], segments.ax[j], segments.ay[j], segments.dx[j],
                                         segments.dy[j], segments.inv_len2[j]));
             const float expected = 0.25f + std::sqrt(best);
-            ASSERT_EQ(bits(acc[k]), bits(expected))
+            ASSERT_EQ(floatBits(acc[k]), floatBits(expected))
                 << "sample " << k << " of " << samples << ", " << points << " points, spread "
                 << spread << ", offset " << offset << ": " << acc[k] << " vs " << expected;
           }
