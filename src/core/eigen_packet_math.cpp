@@ -26,6 +26,7 @@ namespace {
 
 bool cpuHasAvx2() {
 #if defined(__x86_64__) && defined(__GNUC__)
+  __builtin_cpu_init();  // this runs from a static initialiser, maybe before libgcc's own
   return __builtin_cpu_supports("avx2");
 #else
   return false;
