@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "terranav/core/error.hpp"
 #include "terranav/core/eigen_packet_math.hpp"
+#include "terranav/core/error.hpp"
 
 namespace terranav {
 
