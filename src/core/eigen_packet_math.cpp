@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <limits>
 
 #include <Eigen/Core>
 
 #include "eigen_packet_math_avx2.hpp"
+#include "packet_kernels.hpp"
 
 namespace terranav {
 namespace ei = Eigen::internal;
@@ -47,70 +47,61 @@ bool useAvx2PacketMath(bool enabled) {
 namespace {
 
 using Eigen::internal::Packet4f;
-using Eigen::internal::Packet4i;
 
 static_assert(ei::packet_traits<float>::HasSin && ei::packet_traits<float>::HasCos &&
                   ei::packet_traits<float>::HasLog,
               "these kernels mirror Eigen's packet sine, cosine and log (EIGEN_FAST_MATH)");
 
+/// Four lanes for packet_kernels.hpp (Eigen's SSE2 packet operations, bit for bit).
+struct Sse2 {
+  using F = __m128;
+  using I = __m128i;
+  static constexpr int kAllLanes = 0xF;
+  static F set1(float v) { return _mm_set1_ps(v); }
+  static F fromBits(unsigned v) { return _mm_castsi128_ps(_mm_set1_epi32(static_cast<int>(v))); }
+  static F add(F a, F b) { return _mm_add_ps(a, b); }
+  static F sub(F a, F b) { return _mm_sub_ps(a, b); }
+  static F mul(F a, F b) { return _mm_mul_ps(a, b); }
+  static F and_(F a, F b) { return _mm_and_ps(a, b); }
+  static F or_(F a, F b) { return _mm_or_ps(a, b); }
+  static F xor_(F a, F b) { return _mm_xor_ps(a, b); }
+  static F abs(F a) { return and_(a, fromBits(0x7fffffffu)); }
+  static F select(F mask, F a, F b) { return or_(_mm_andnot_ps(mask, b), and_(mask, a)); }
+  static F cmplt(F a, F b) { return _mm_cmplt_ps(a, b); }
+  static F cmple(F a, F b) { return _mm_cmple_ps(a, b); }
+  static int movemask(F a) { return _mm_movemask_ps(a); }
+  static I asInt(F a) { return _mm_castps_si128(a); }
+  static F asFloat(I a) { return _mm_castsi128_ps(a); }
+  static F toFloat(I a) { return _mm_cvtepi32_ps(a); }
+  static I set1I(int v) { return _mm_set1_epi32(v); }
+  static I zeroI() { return _mm_setzero_si128(); }
+  static I addI(I a, I b) { return _mm_add_epi32(a, b); }
+  static I andI(I a, I b) { return _mm_and_si128(a, b); }
+  static I cmpeqI(I a, I b) { return _mm_cmpeq_epi32(a, b); }
+  template <int kBits>
+  static I shiftLeft(I a) {
+    return _mm_slli_epi32(a, kBits);
+  }
+  template <int kBits>
+  static I shiftRight(I a) {
+    return _mm_srli_epi32(a, kBits);
+  }
+};
+
 struct SinCosPacket {
   Packet4f s, c;
 };
-
-/// A constant in every lane. Eigen's pset1 goes through a register shuffle on GCC, which keeps
-/// the compiler from folding the constant into the instruction that uses it.
-EIGEN_ALWAYS_INLINE Packet4f broadcast(float v) { return _mm_set1_ps(v); }
 
 /// Eigen's huge-argument path: left to Eigen.
 __attribute__((noinline)) SinCosPacket hugeSinCos(const Packet4f& in) {
   return {ei::psin(in), ei::pcos(in)};
 }
 
-/// Eigen 3.4's psincos_float without FMA, once for both results.
 EIGEN_ALWAYS_INLINE SinCosPacket packetSinCos(const Packet4f& in) {
-  const Packet4f x_abs = ei::pabs(in);
-  // Cosine's huge-argument threshold is the lower one.
-  if (EIGEN_PREDICT_FALSE(ei::predux_any(ei::pcmp_le(broadcast(18838.f), x_abs))))
-    return hugeSinCos(in);
-  const Packet4f rounding_magic = broadcast(12582912);
-  Packet4f y = ei::pmul(x_abs, broadcast(0.636619746685028076171875f));
-  Packet4f y_round = ei::padd(y, rounding_magic);
-  EIGEN_OPTIMIZATION_BARRIER(y_round)
-  const Packet4i y_int = ei::preinterpret<Packet4i>(y_round);
-  y = ei::psub(y_round, rounding_magic);
-
-  Packet4f x = ei::pmadd(y, broadcast(-1.5703125), x_abs);
-  EIGEN_OPTIMIZATION_BARRIER(x)
-  x = ei::pmadd(y, broadcast(-0.000483989715576171875), x);
-  EIGEN_OPTIMIZATION_BARRIER(x)
-  x = ei::pmadd(y, broadcast(1.62865035235881805419921875e-07), x);
-  x = ei::pmadd(y, broadcast(5.5644315544167710640977020375430583953857421875e-11), x);
-
-  const Packet4f sign_mask = ei::pset1frombits<Packet4f>(0x80000000u);
-  const Packet4i one = ei::pset1<Packet4i>(1);
-  const Packet4f sin_sign = ei::pand(
-      ei::pxor(in, ei::preinterpret<Packet4f>(ei::plogical_shift_left<30>(y_int))), sign_mask);
-  const Packet4f cos_sign = ei::pand(
-      ei::preinterpret<Packet4f>(ei::plogical_shift_left<30>(ei::padd(y_int, one))), sign_mask);
-  const Packet4f poly_mask =
-      ei::preinterpret<Packet4f>(ei::pcmp_eq(ei::pand(y_int, one), ei::pzero(y_int)));
-
-  const Packet4f x2 = ei::pmul(x, x);
-  Packet4f y1 = broadcast(2.4372266125283204019069671630859375e-05f);
-  y1 = ei::pmadd(y1, x2, broadcast(-0.00138865201734006404876708984375f));
-  y1 = ei::pmadd(y1, x2, broadcast(0.041666619479656219482421875f));
-  y1 = ei::pmadd(y1, x2, broadcast(-0.5f));
-  y1 = ei::pmadd(y1, x2, broadcast(1.f));
-  Packet4f y2 = broadcast(-0.0001959234114083702898469196984621021329076029360294342041015625f);
-  y2 = ei::pmadd(y2, x2,
-                 broadcast(0.0083326873655616851693794799871284340042620897293090820312500000f));
-  y2 = ei::pmadd(y2, x2,
-                 broadcast(-0.1666666203982298255503735617821803316473960876464843750000000000f));
-  y2 = ei::pmul(y2, x2);
-  y2 = ei::pmadd(y2, x, x);
-
-  return {ei::pxor(ei::pselect(poly_mask, y2, y1), sin_sign),
-          ei::pxor(ei::pselect(poly_mask, y1, y2), cos_sign)};
+  if (EIGEN_PREDICT_FALSE(packet_kernels::anyHugeAngle<Sse2>(in))) return hugeSinCos(in);
+  SinCosPacket p;
+  packet_kernels::sinCos<Sse2>(in, p.s, p.c);
+  return p;
 }
 
 /// The block at i lane by lane, from a copy of its inputs (s or c may be x): a block Eigen would
@@ -129,46 +120,11 @@ void sinCosBlockByLane(const float* x, std::ptrdiff_t i, std::ptrdiff_t n, float
   }
 }
 
-/// Eigen 3.4's plog_float for lanes that are all normal, positive and finite, where its
-/// clamping, frexp's denormal path and the final special-value selects leave every lane as is.
-EIGEN_ALWAYS_INLINE Packet4f packetLogOfNormal(const Packet4f& in) {
-  // frexp: mantissa in [0.5, 1), exponent + 126 as a float.
-  const Packet4f biased = ei::pcast<Packet4i, Packet4f>(
-      ei::plogical_shift_right<23>(ei::preinterpret<Packet4i>(ei::pabs(in))));
-  const Packet4f m =
-      ei::por(ei::pand(in, ei::pset1frombits<Packet4f>(~0x7f800000u)), broadcast(0.5f));
-  Packet4f e = ei::padd(biased, broadcast(-126.0f));
-
-  const Packet4f one = broadcast(1.0f);
-  const Packet4f mask = ei::pcmp_lt(m, broadcast(0.707106781186547524f));
-  const Packet4f tmp = ei::pand(m, mask);
-  Packet4f x = ei::psub(m, one);
-  e = ei::psub(e, ei::pand(one, mask));
-  x = ei::padd(x, tmp);
-
-  const Packet4f x2 = ei::pmul(x, x);
-  const Packet4f x3 = ei::pmul(x2, x);
-  Packet4f y = ei::pmadd(broadcast(7.0376836292E-2f), x, broadcast(-1.1514610310E-1f));
-  Packet4f y1 = ei::pmadd(broadcast(-1.2420140846E-1f), x, broadcast(+1.4249322787E-1f));
-  Packet4f y2 = ei::pmadd(broadcast(+2.0000714765E-1f), x, broadcast(-2.4999993993E-1f));
-  y = ei::pmadd(y, x, broadcast(1.1676998740E-1f));
-  y1 = ei::pmadd(y1, x, broadcast(-1.6668057665E-1f));
-  y2 = ei::pmadd(y2, x, broadcast(+3.3333331174E-1f));
-  y = ei::pmadd(y, x3, y1);
-  y = ei::pmadd(y, x3, y2);
-  y = ei::pmul(y, x3);
-  y = ei::pmadd(broadcast(-0.5f), x2, y);
-  x = ei::padd(x, y);
-  return ei::pmadd(e, broadcast(static_cast<float>(EIGEN_LN2)), x);
-}
-
 /// Eigen's packet logarithm, through the fast kernel where every lane is a normal positive
-/// finite float (ordered comparisons: a NaN lane takes Eigen's path).
+/// finite float.
 EIGEN_ALWAYS_INLINE Packet4f packetLog(const Packet4f& in) {
-  const Packet4f normal =
-      ei::pand(ei::pcmp_le(broadcast(std::numeric_limits<float>::min()), in),
-               ei::pcmp_lt(in, broadcast(std::numeric_limits<float>::infinity())));
-  if (EIGEN_PREDICT_TRUE(_mm_movemask_ps(normal) == 0xF)) return packetLogOfNormal(in);
+  if (EIGEN_PREDICT_TRUE(packet_kernels::allNormalPositive<Sse2>(in)))
+    return packet_kernels::logOfNormalPositive<Sse2>(in);
   return ei::plog(in);
 }
 

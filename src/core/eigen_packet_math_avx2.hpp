@@ -1,7 +1,7 @@
 #pragma once
-// AVX2 versions of eigen_packet_math.cpp's packet kernels: eight lanes, the same operations in
-// the same order (no FMA), so every lane has the bits of Eigen's SSE kernels. Built with -mavx2
-// in a translation unit of their own (raw intrinsics only, nothing shared with the rest of the
+// The packet kernels (packet_kernels.hpp) eight lanes wide: the same operations (no FMA), so
+// every lane has the bits of Eigen's SSE kernels. Built with -mavx2 in a translation unit of
+// their own (raw intrinsics and the kernel templates only, nothing else shared with the
 // library) and called only when the CPU has AVX2.
 
 #include <cstddef>

@@ -1,8 +1,6 @@
 // The Table 1 runner on a small subset: files written, resume, thread-count independence, and
 // the authors' results files read back to their published figures.
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -28,6 +26,13 @@ std::string withoutTimes(const std::string& csv) {
   return out;
 }
 
+/// An empty folder in the process's own temp folder (tests/support/private_temp_dir.cpp).
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / name;
+  fs::remove_all(dir);
+  return dir;
+}
+
 Table1Options smallRun(const std::string& out, int threads) {
   Table1Options o;
   o.source_dir = TERRANAV_SOURCE_DIR;
@@ -41,9 +46,7 @@ Table1Options smallRun(const std::string& out, int threads) {
 }
 
 TEST(Table1, SmallRunWritesResumesAndIgnoresThreadCount) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("terranav_table1_itest_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const fs::path dir = freshDir("terranav_table1_itest");
   std::ostringstream progress;
   const Table1Summary first = runTable1(smallRun((dir / "a").string(), 2), progress);
   EXPECT_EQ(first.runs, 4);
@@ -81,9 +84,7 @@ TEST(Table1, SmallRunWritesResumesAndIgnoresThreadCount) {
 }
 
 TEST(Table1, TheBulletPlantAddsPhysicalSafety) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("terranav_table1_bullet_itest_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const fs::path dir = freshDir("terranav_table1_bullet_itest");
   Table1Options o = smallRun(dir.string(), 2);
   o.methods = {"SR"};
   o.plant = PlantKind::kBullet;
@@ -103,9 +104,7 @@ TEST(Table1, TheBulletPlantAddsPhysicalSafety) {
 }
 
 TEST(Table1, AReplayInBulletJudgesTheKinematicSuccessesPhysically) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("terranav_table1_replay_itest_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const fs::path dir = freshDir("terranav_table1_replay_itest");
   Table1Options o = smallRun(dir.string(), 2);
   o.methods = {"SR"};
   o.figures = false;
@@ -141,9 +140,7 @@ TEST(Table1, AReplayInBulletJudgesTheKinematicSuccessesPhysically) {
 }
 
 TEST(Table1, TheGlobalReferenceIsItsOwnJob) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("terranav_table1_global_itest_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const fs::path dir = freshDir("terranav_table1_global_itest");
   Table1Options o = smallRun(dir.string(), 2);
   o.methods = {"SR"};
   o.figures = false;
