@@ -79,6 +79,18 @@ Pose2 parsePose(const std::string& text, const std::string& command, const char*
   return {v[0], v[1], yaw_given ? v[2] : 0.0};
 }
 
+bool parseStartAndGoal(const std::string& start_text, const std::string& goal_text,
+                       const std::string& command, Pose2& start, bool& start_yaw_given,
+                       Pose2& goal) {
+  if (start_text.empty() && goal_text.empty()) return false;
+  TERRANAV_REQUIRE(!start_text.empty() && !goal_text.empty(), command, "--start/--goal",
+                   "give both", start_text + " " + goal_text);
+  bool goal_yaw_given = false;
+  start = parsePose(start_text, command, "--start", start_yaw_given);
+  goal = parsePose(goal_text, command, "--goal", goal_yaw_given);
+  return true;
+}
+
 std::string sourceDirDefault() {
   const char* env = std::getenv("TERRANAV_SOURCE_DIR");
   return env && *env ? env : ".";

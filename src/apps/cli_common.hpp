@@ -76,6 +76,12 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
 Pose2 parsePose(const std::string& text, const std::string& command, const char* option,
                 bool& yaw_given);
 
+/// --start and --goal of a command that also takes a task: false when neither is given; both
+/// parsed (x,y[,yaw]) when both are; InputError naming the command when only one is.
+bool parseStartAndGoal(const std::string& start_text, const std::string& goal_text,
+                       const std::string& command, Pose2& start, bool& start_yaw_given,
+                       Pose2& goal);
+
 /// Repository root for scenarios/ and for the git revision of results: $TERRANAV_SOURCE_DIR,
 /// else the working directory.
 std::string sourceDirDefault();

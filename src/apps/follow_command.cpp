@@ -8,20 +8,33 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "terranav/core/error.hpp"
 #include "terranav/experiments/follow_run.hpp"
 
 namespace terranav::apps {
 
 void addFollowCommand(CLI::App& app) {
-  auto o = std::make_shared<FollowRunOptions>();
+  struct State {
+    FollowRunOptions options;
+    std::string start, goal;
+  };
+  auto state = std::make_shared<State>();
+  FollowRunOptions* o = &state->options;
   o->source_dir = sourceDirDefault();
   CLI::App* cmd = app.add_subcommand(
-      "follow", "Run one task with the MPPI path follower (authors' protocol) and render it");
+      "follow",
+      "Run one task (or a start and goal) with the MPPI path follower (authors' protocol) and "
+      "render it");
   addInputArgument(*cmd, o->input);
   addAuthorsDataOption(*cmd, o->authors_data);
-  addIntegerOption(*cmd, "follow", "--task", o->task_id, 0, std::numeric_limits<int>::max(),
-                   "Task id")
-      ->required();
+  CLI::Option* task =
+      addIntegerOption(*cmd, "follow", "--task", o->task_id, 0, std::numeric_limits<int>::max(),
+                       "Task id (or --start and --goal)");
+  cmd->add_option("--start", state->start,
+                  "Start x,y[,yaw] in metres / radians (with --goal; any map; default yaw: facing "
+                  "the goal)")
+      ->excludes(task);
+  cmd->add_option("--goal", state->goal, "Goal x,y[,yaw] (with --start)")->excludes(task);
   cmd->add_option("--controller", o->controller,
                   "Controller preset file or name in scenarios/controllers (default: the "
                   "scenario's, else authors_sr)");
@@ -33,7 +46,14 @@ void addFollowCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--source-dir", o->source_dir,
                   "Repository root holding scenarios/ (default: $TERRANAV_SOURCE_DIR or .)");
-  cmd->callback([o] { runFollow(*o, std::cout); });
+  cmd->callback([state, task] {
+    FollowRunOptions options = state->options;
+    options.line_given = parseStartAndGoal(state->start, state->goal, "follow", options.start,
+                                           options.start_yaw_given, options.goal);
+    TERRANAV_REQUIRE(options.line_given || task->count() > 0, "follow", "--task/--start and --goal",
+                     "give one of them", "");
+    runFollow(options, std::cout);
+  });
 }
 
 }  // namespace terranav::apps

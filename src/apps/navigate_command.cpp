@@ -8,22 +8,32 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "terranav/core/error.hpp"
 #include "terranav/experiments/navigation_run.hpp"
 
 namespace terranav::apps {
 
 void addNavigateCommand(CLI::App& app) {
-  auto o = std::make_shared<NavigationRunOptions>();
+  struct State {
+    NavigationRunOptions options;
+    std::string start, goal;
+  };
+  auto state = std::make_shared<State>();
+  NavigationRunOptions* o = &state->options;
   o->source_dir = sourceDirDefault();
   CLI::App* cmd = app.add_subcommand(
       "navigate",
-      "Run a task or the route in the closed loop: mapping and global planning about 1 Hz, "
-      "MPPI at 10 Hz on the map being built");
+      "Run a task, the route or a start and goal in the closed loop: mapping and global "
+      "planning about 1 Hz, MPPI at 10 Hz on the map being built");
   addInputArgument(*cmd, o->input);
   addAuthorsDataOption(*cmd, o->authors_data);
   addIntegerOption(*cmd, "navigate", "--task", o->task_id, 0, std::numeric_limits<int>::max(),
                    "Task id");
   cmd->add_flag("--route", o->route, "Drive the scenario's route, waypoint after waypoint");
+  cmd->add_option("--start", state->start,
+                  "Start x,y[,yaw] in metres / radians (with --goal; any map; default yaw: facing "
+                  "the goal)");
+  cmd->add_option("--goal", state->goal, "Goal x,y[,yaw] (with --start; reached within 0.15 m)");
   cmd->add_option("--local", o->local,
                   "Local controller: mppi, or dwa (the dynamic window approach on the map "
                   "binarised by the preset's cost terms, unknown cells blocked, 0.25 m inflation)")
@@ -59,7 +69,12 @@ void addNavigateCommand(CLI::App& app) {
   cmd->add_option("--frames", o->frames_dir, "Write one PNG per mapping update into this folder");
   cmd->add_option("--source-dir", o->source_dir,
                   "Repository root holding scenarios/ (default: $TERRANAV_SOURCE_DIR or .)");
-  cmd->callback([o] { runNavigation(*o, std::cout); });
+  cmd->callback([state] {
+    NavigationRunOptions options = state->options;
+    options.line_given = parseStartAndGoal(state->start, state->goal, "navigate", options.start,
+                                           options.start_yaw_given, options.goal);
+    runNavigation(options, std::cout);
+  });
 }
 
 }  // namespace terranav::apps

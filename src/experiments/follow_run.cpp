@@ -29,12 +29,16 @@ namespace fs = std::filesystem;
 void runFollow(const FollowRunOptions& o, std::ostream& out) {
   if (!o.output.empty()) viz::requirePngPath(o.output, "follow", "--output");
   const Scenario scenario = loadInput(o.input, o.authors_data);
-  const NavTask* task = &findTask(scenario, o.input, o.task_id);
   const PlantKind kind = parsePlantKind(o.plant, "follow", "--plant");
   const auto f = makeFollowerSetup(scenario, o.controller, o.source_dir, o.seed, "follow");
   const ControllerPreset& preset = f->preset;
   const ControllerSetup& setup = f->setup;
   const TerrainModel& safety = *f->safety;
+  const NavTask given = o.line_given ? givenTask(o.input, scenario, safety.validity(), o.start,
+                                                 o.start_yaw_given, o.goal)
+                                     : NavTask{};
+  const NavTask* task = o.line_given ? &given : &findTask(scenario, o.input, o.task_id);
+  const std::string what = o.line_given ? "start-goal" : "task " + std::to_string(task->id);
   const auto plant = makePlant(kind, {&scenario.map, &scenario.solids, &scenario.robot},
                                f->controller->params().limits, task->start, FollowOptions{}.dt);
   const FollowResult r = followTask(*f->controller, safety.validity(), *task, *plant);
@@ -44,8 +48,8 @@ void runFollow(const FollowRunOptions& o, std::ostream& out) {
   double control_mean = 0;
   for (double t : r.control_time_s) control_mean += t;
   if (!r.control_time_s.empty()) control_mean /= static_cast<double>(r.control_time_s.size());
-  out << std::fixed << std::setprecision(3) << displayName(scenario, o.input) << " task "
-      << task->id << " with " << preset.name << ": " << toString(r.status)
+  out << std::fixed << std::setprecision(3) << displayName(scenario, o.input) << " " << what
+      << " with " << preset.name << ": " << toString(r.status)
       << (r.reached ? (r.safe ? " (safe)"
                               : " (unsafe poses: " + std::to_string(r.unsafe_poses) + ", first " +
                                     r.first_fault + ")")
@@ -55,12 +59,14 @@ void runFollow(const FollowRunOptions& o, std::ostream& out) {
       << " m, all-collision steps " << r.all_collision_steps << ", control time "
       << control_mean * 1e3 << " ms/step\n";
 
-  const std::string png = o.output.empty() ? "follow_" + displayName(scenario, o.input) + "_task_" +
-                                                 std::to_string(task->id) + ".png"
-                                           : o.output;
+  const std::string png =
+      o.output.empty()
+          ? "follow_" + displayName(scenario, o.input) + "_" +
+                (o.line_given ? "start_goal" : "task_" + std::to_string(task->id)) + ".png"
+          : o.output;
   viz::LayerFigureSpec spec;
-  spec.title = displayName(scenario, o.input) + ", task " + std::to_string(task->id) + ", " +
-               preset.name + ": " + toString(r.status);
+  spec.title =
+      displayName(scenario, o.input) + ", " + what + ", " + preset.name + ": " + toString(r.status);
   spec.colour_bar_label = "elevation [m]";
   viz::Figure figure = viz::elevationFigure(scenario.map, spec);
   const viz::Rgba untraversable{0.35, 0.0, 0.45, 0.45};

@@ -1,6 +1,8 @@
 #include "terranav/experiments/input.hpp"
 
+#include <cmath>
 #include <filesystem>
+#include <utility>
 
 #include "terranav/core/error.hpp"
 
@@ -27,6 +29,27 @@ const NavTask& findTask(const Scenario& scenario, const std::string& input, int 
                       : "no task with this id (ids " + toText(scenario.tasks.front().id) + " .. " +
                             toText(scenario.tasks.back().id) + ")",
                   toText(task_id));
+}
+
+NavTask givenTask(const std::string& input, const Scenario& scenario, const PoseValidity& validity,
+                  Pose2 start, bool start_yaw_given, const Pose2& goal) {
+  for (const auto& [pose, option] : {std::pair{start, "--start"}, std::pair{goal, "--goal"}})
+    TERRANAV_REQUIRE(std::isfinite(pose.yaw) && scenario.map.geometry().cellAt(pose.position()),
+                     input, option, "is off the map", toText(pose.x) + "," + toText(pose.y));
+  if (!start_yaw_given) start.yaw = std::atan2(goal.y - start.y, goal.x - start.x);
+  const PoseFault at_start = validity.check(start);
+  TERRANAV_REQUIRE(
+      at_start == PoseFault::kNone, input, "--start",
+      std::string("is not a valid pose for the robot on the map (") + toString(at_start) + ")",
+      toText(start.x) + "," + toText(start.y));
+  bool goal_valid = false;
+  for (int k = 0; k < 16 && !goal_valid; ++k)
+    goal_valid = validity.check({goal.x, goal.y, goal.yaw + k * M_PI / 8}) == PoseFault::kNone;
+  TERRANAV_REQUIRE(goal_valid, input, "--goal",
+                   std::string("is not a valid pose for the robot on the map at any heading (") +
+                       toString(validity.check(goal)) + ")",
+                   toText(goal.x) + "," + toText(goal.y));
+  return {-1, start, goal};
 }
 
 std::string displayName(const Scenario& scenario, const std::string& path) {

@@ -11,6 +11,7 @@
 #include "terranav/core/atomic_file.hpp"
 #include "terranav/core/error.hpp"
 #include "terranav/core/text_io.hpp"
+#include "terranav/costs/terrain_model.hpp"
 #include "terranav/experiments/input.hpp"
 #include "terranav/experiments/plant_output.hpp"
 #include "terranav/navigation/navigation_loop.hpp"
@@ -26,7 +27,8 @@ namespace {
 namespace fs = std::filesystem;
 
 void checkOptions(const NavigationRunOptions& o) {
-  TERRANAV_REQUIRE((o.task_id >= 0) != o.route, "navigate", "--task/--route",
+  const int given = (o.task_id >= 0 ? 1 : 0) + (o.route ? 1 : 0) + (o.line_given ? 1 : 0);
+  TERRANAV_REQUIRE(given == 1, "navigate", "--task/--route/--start and --goal",
                    "give exactly one of them", "");
   const std::vector<std::string>& names = registeredPlannerNames();
   TERRANAV_REQUIRE(
@@ -43,7 +45,8 @@ void checkOptions(const NavigationRunOptions& o) {
   if (!o.output.empty()) viz::requirePngPath(o.output, "navigate", "--output");
 }
 
-// Start and waypoints: the task's start and goal, or the route's first point and the rest.
+// Start and waypoints: the task's start and goal, or the route's first point and the rest (a
+// given start and goal are checked on the ground truth once the robot is known).
 void startAndWaypoints(const NavigationRunOptions& o, const Scenario& s, Pose2& start,
                        Path& waypoints) {
   if (o.route) {
@@ -125,7 +128,7 @@ void runNavigation(const NavigationRunOptions& o, std::ostream& out) {
   const Scenario scenario = loadInput(o.input, o.authors_data);
   Pose2 start;
   Path waypoints;
-  startAndWaypoints(o, scenario, start, waypoints);
+  if (!o.line_given) startAndWaypoints(o, scenario, start, waypoints);
   const bool dwa = o.local == "dwa";
   const std::string preset_file =
       o.controller.empty() && !scenario.controller_file.empty() && !dwa
@@ -143,11 +146,20 @@ void runNavigation(const NavigationRunOptions& o, std::ostream& out) {
   options.time_limit_s = o.time_limit_s;
   options.unseen_cost_per_m = o.unseen_cost_per_m;
   options.validate("navigate --unseen-cost");
+  if (o.line_given) {
+    const TerrainModel truth(scenario.map, world.planning);
+    const NavTask task =
+        givenTask(o.input, scenario, truth.validity(), o.start, o.start_yaw_given, o.goal);
+    start = task.start;
+    waypoints = {task.goal};
+  }
   if (o.odometry == "drifting") options.mapping.odometry = OdometryParams::drifting();
   const auto controller = makeLocalController(o, preset, setup);
 
   const std::string name = displayName(scenario, o.input);
-  const std::string what = o.route ? "route" : "task " + std::to_string(o.task_id);
+  const std::string what = o.route        ? "route"
+                           : o.line_given ? "start-goal"
+                                          : "task " + std::to_string(o.task_id);
   out << name << " " << what << ": " << controller->name() << ", planner " << o.planner
       << ", plant " << toString(world.plant) << ", odometry " << o.odometry << "; robot "
       << setup.terrain.describeRobot() << "\n";
@@ -179,10 +191,13 @@ void runNavigation(const NavigationRunOptions& o, std::ostream& out) {
       << " ms/step, replans " << r.replans << ", plan failures " << r.plan_failures << "\n";
   if (!o.frames_dir.empty()) out << "wrote " << frame << " frames to " << o.frames_dir << "\n";
 
-  const std::string png =
-      o.output.empty() ? "navigate_" + name + "_" +
-                             (o.route ? "route" : "task_" + std::to_string(o.task_id)) + ".png"
-                       : o.output;
+  const std::string png = o.output.empty()
+                              ? "navigate_" + name + "_" +
+                                    (o.route        ? "route"
+                                     : o.line_given ? "start_goal"
+                                                    : "task_" + std::to_string(o.task_id)) +
+                                    ".png"
+                              : o.output;
   writeFigure(r.final_map, scenario.map, line, r.trajectory, r.last_global_path,
               name + " " + what + ", " + controller->name() + ": " + toString(r.status), png);
   out << "wrote " << png << "\n";

@@ -27,6 +27,7 @@ set(_cases
   error_bad_path_csv
   plan
   plan_params
+  navigate_start_goal
   robot_radius
   map
   fuse

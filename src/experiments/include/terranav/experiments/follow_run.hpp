@@ -1,5 +1,6 @@
 #pragma once
-// One task of a scenario with an MPPI controller preset (`terranav follow`), printed and
+// One task of a scenario, or a start and goal on any map, with an MPPI controller preset
+// (`terranav follow`), printed and
 // rendered as a figure.
 
 #include <cstdint>
@@ -7,9 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "terranav/core/pose.hpp"
+
 namespace terranav {
 
-/// Which task to follow with which preset, and where to write the results.
+/// Which task (or start and goal) to follow with which preset, and where to write the results.
 struct FollowRunOptions {
   std::string input;
   std::string authors_data;
@@ -19,6 +22,9 @@ struct FollowRunOptions {
   std::string csv;
   std::string plant = "kinematic";  ///< kinematic or bullet (parsePlantKind)
   int task_id = 0;
+  bool line_given = false;       ///< follow from `start` to `goal` instead of a task (any map)
+  bool start_yaw_given = false;  ///< else the start faces the goal
+  Pose2 start, goal;
   std::uint64_t seed = 1;
 };
 

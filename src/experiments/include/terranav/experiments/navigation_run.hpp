@@ -1,5 +1,6 @@
 #pragma once
-// `terranav navigate`: one task or the whole route of a scenario in the closed loop (mapping and
+// `terranav navigate`: one task, the whole route of a scenario, or a start and goal on any map,
+// in the closed loop (mapping and
 // planning about 1 Hz, the local controller at 10 Hz, on the map being built; navigation_loop.hpp),
 // printed with progress and written as files: the trajectory CSV (and, on the Bullet plant, the
 // 3D trajectory and the events), the updates' log, the final live map, a figure of the
@@ -9,6 +10,7 @@
 #include <iosfwd>
 #include <string>
 
+#include "terranav/core/pose.hpp"
 #include "terranav/navigation/navigation_loop.hpp"
 
 namespace terranav {
@@ -27,6 +29,9 @@ struct NavigationRunOptions {
   std::string odometry = "exact";  ///< exact or drifting
   int task_id = -1;                ///< >= 0: this task
   bool route = false;              ///< the scenario's route, waypoint after waypoint
+  bool line_given = false;         ///< drive from `start` to `goal` (any map, tasks or not)
+  bool start_yaw_given = false;    ///< else the start faces the goal
+  Pose2 start, goal;
   std::uint64_t seed = 1;
   double time_limit_s = 0.0;  ///< 0: automatic
   /// The planner's extra cost per metre through unseen cells (NavigationOptions)
@@ -38,7 +43,8 @@ struct NavigationRunOptions {
 };
 
 /// Runs it, prints one progress line per update and the outcome on `out`, writes the files.
-/// Throws InputError naming the option for a bad one (unless exactly one of task and route).
+/// Throws InputError naming the option for a bad one (unless exactly one of task, route and
+/// start/goal; a start or goal off the map).
 void runNavigation(const NavigationRunOptions& options, std::ostream& out);
 
 }  // namespace terranav
