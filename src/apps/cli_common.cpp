@@ -76,7 +76,7 @@ Pose2 parsePose(const std::string& text, const std::string& command, const char*
   const std::vector<double> v = parseNumberList(
       text, command, option, {2, 3}, "expected x,y or x,y,yaw (numbers in metres and radians)");
   yaw_given = v.size() == 3;
-  return {v[0], v[1], yaw_given ? v[2] : 0.0};
+  return {v[0], v[1], yaw_given ? wrapAngle(v[2]) : 0.0};  // 1e300 rad would never turn
 }
 
 bool parseStartAndGoal(const std::string& start_text, const std::string& goal_text,

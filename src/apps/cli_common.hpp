@@ -72,7 +72,8 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
                                     const char* option, std::initializer_list<std::size_t> counts,
                                     const std::string& expected);
 
-/// Parses "x,y" or "x,y,yaw" (metres, radians); InputError names the command, option and text.
+/// Parses "x,y" or "x,y,yaw" (metres, radians; the yaw wrapped into (-pi, pi]); InputError
+/// names the command, option and text.
 Pose2 parsePose(const std::string& text, const std::string& command, const char* option,
                 bool& yaw_given);
 

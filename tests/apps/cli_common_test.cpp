@@ -32,6 +32,10 @@ TEST(CliCommonTest, ParsePoseReadsTwoOrThreeNumbersAndNamesTheOption) {
   EXPECT_FALSE(yaw_given);
   EXPECT_DOUBLE_EQ(parsePose("0,0,0.5", "map", "--goal", yaw_given).yaw, 0.5);
   EXPECT_TRUE(yaw_given);
+  // A yaw far outside a turn is wrapped: at 1e300 rad a step of 0.1 rad would not change it.
+  EXPECT_NEAR(parsePose("0,0,7", "map", "--goal", yaw_given).yaw, 7.0 - 2.0 * M_PI, 1e-12);
+  const double huge = parsePose("0,0,1e300", "map", "--goal", yaw_given).yaw;
+  EXPECT_TRUE(huge > -M_PI && huge <= M_PI) << huge;
   for (const char* bad : {"1", "1,2,3,4", "1,x", "", "nan,1"}) {
     try {
       parsePose(bad, "map", "--goal", yaw_given);
