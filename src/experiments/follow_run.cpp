@@ -34,10 +34,10 @@ void runFollow(const FollowRunOptions& o, std::ostream& out) {
   const ControllerPreset& preset = f->preset;
   const ControllerSetup& setup = f->setup;
   const TerrainModel& safety = *f->safety;
-  const NavTask given = o.line_given ? givenTask(o.input, scenario, safety.validity(), o.start,
-                                                 o.start_yaw_given, o.goal)
-                                     : NavTask{};
-  const NavTask* task = o.line_given ? &given : &findTask(scenario, o.input, o.task_id);
+  const NavTask checked =
+      checkedTask(o.input, scenario, safety.validity(), FollowOptions{}.goal_tolerance_m,
+                  o.line_given, o.task_id, o.start, o.start_yaw_given, o.goal);
+  const NavTask* task = &checked;
   const std::string what = o.line_given ? "start-goal" : "task " + std::to_string(task->id);
   const auto plant = makePlant(kind, {&scenario.map, &scenario.solids, &scenario.robot},
                                f->controller->params().limits, task->start, FollowOptions{}.dt);

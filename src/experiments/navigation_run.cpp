@@ -45,19 +45,12 @@ void checkOptions(const NavigationRunOptions& o) {
   if (!o.output.empty()) viz::requirePngPath(o.output, "navigate", "--output");
 }
 
-// Start and waypoints: the task's start and goal, or the route's first point and the rest (a
-// given start and goal are checked on the ground truth once the robot is known).
-void startAndWaypoints(const NavigationRunOptions& o, const Scenario& s, Pose2& start,
-                       Path& waypoints) {
-  if (o.route) {
-    TERRANAV_REQUIRE(s.route.size() >= 2, o.input, "--route", "the scenario has no route", "");
-    start = s.route.front();
-    waypoints.assign(s.route.begin() + 1, s.route.end());
-    return;
-  }
-  const NavTask& task = findTask(s, o.input, o.task_id);
-  start = task.start;
-  waypoints = {task.goal};
+// The route's first point as the start and the rest as waypoints.
+void routeWaypoints(const NavigationRunOptions& o, const Scenario& s, Pose2& start,
+                    Path& waypoints) {
+  TERRANAV_REQUIRE(s.route.size() >= 2, o.input, "--route", "the scenario has no route", "");
+  start = s.route.front();
+  waypoints.assign(s.route.begin() + 1, s.route.end());
 }
 
 std::string progressLine(const NavigationUpdate& u, std::size_t waypoints) {
@@ -128,7 +121,7 @@ void runNavigation(const NavigationRunOptions& o, std::ostream& out) {
   const Scenario scenario = loadInput(o.input, o.authors_data);
   Pose2 start;
   Path waypoints;
-  if (!o.line_given) startAndWaypoints(o, scenario, start, waypoints);
+  if (o.route) routeWaypoints(o, scenario, start, waypoints);
   const bool dwa = o.local == "dwa";
   const std::string preset_file =
       o.controller.empty() && !scenario.controller_file.empty() && !dwa
@@ -146,10 +139,10 @@ void runNavigation(const NavigationRunOptions& o, std::ostream& out) {
   options.time_limit_s = o.time_limit_s;
   options.unseen_cost_per_m = o.unseen_cost_per_m;
   options.validate("navigate --unseen-cost");
-  if (o.line_given) {
+  if (!o.route) {  // a route's waypoints may sit on edges: the loop aims near them
     const TerrainModel truth(scenario.map, world.planning);
-    const NavTask task =
-        givenTask(o.input, scenario, truth.validity(), o.start, o.start_yaw_given, o.goal);
+    const NavTask task = checkedTask(o.input, scenario, truth.validity(), options.goal_tolerance_m,
+                                     o.line_given, o.task_id, o.start, o.start_yaw_given, o.goal);
     start = task.start;
     waypoints = {task.goal};
   }

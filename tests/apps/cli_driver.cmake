@@ -283,9 +283,12 @@ elseif(CASE STREQUAL "error_unknown_option")
 elseif(CASE STREQUAL "navigate_start_goal")
   # navigate and follow on a start and goal of any map (here a scenario without using its
   # tasks): the closed loop goes round the block; a start or goal off the map, on the block or
-  # on an unknown cell, a missing half, a clash with --task and bad options of navigate and
-  # bench table2 each give one error line and exit code 2.
+  # on an unknown cell (given or from a task), a missing half, a clash with --task and bad
+  # options of navigate and bench table2 each give one error line and exit code 2.
   write_task_scenario("${WORK_DIR}/tasks.yaml")
+  file(READ "${WORK_DIR}/tasks.yaml" scenario)
+  string(REPLACE "{start: [0.5, 1.5]" "{start: [2.0, 1.5]" scenario "${scenario}")
+  file(WRITE "${WORK_DIR}/on_block.yaml" "${scenario}")
   run(0 navigate tasks.yaml --start 0.5,1.5 --goal 3.5,1.5 --csv run.csv -o run.png)
   expect_out("blocktasks start-goal:" "reached, waypoints 1/1" "wrote run.png")
   expect_png("${WORK_DIR}/run.png" 2000)
@@ -301,7 +304,9 @@ elseif(CASE STREQUAL "navigate_start_goal")
     run(2 ${command} tasks.yaml --start 2.0,1.5 --goal 3.5,1.5)
     expect_one_error_line("tasks.yaml" "--start" "not a valid pose" "2,1.5")
     run(2 ${command} tasks.yaml --start 0.5,1.5 --goal 2.0,1.2)
-    expect_one_error_line("tasks.yaml" "--goal" "not a valid pose" "at any heading" "2,1.2")
+    expect_one_error_line("tasks.yaml" "--goal" "of the goal is valid" "at any heading" "2,1.2")
+    run(2 ${command} on_block.yaml --task 0)
+    expect_one_error_line("on_block.yaml" "--task" "the start is not a valid pose" "2,1.5")
     run(2 ${command} tasks.yaml --start 0.5,1.5)
     expect_one_error_line("--start/--goal" "give both")
     run(2 ${command} tasks.yaml --start 0.5,1.5 --goal 3.5,x)
