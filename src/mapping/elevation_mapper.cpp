@@ -334,7 +334,7 @@ long ElevationMapper::fillFootprint(const Eigen::Isometry3d& base_in_map) {
   // h(x, y) = o_z - (n_x (x - o_x) + n_y (y - o_y)) / n_z.
   const Eigen::Vector3d o = base_in_map.translation();
   const Eigen::Vector3d n = base_in_map.linear().col(2).normalized();
-  TERRANAV_REQUIRE(o.allFinite() && n.z() > std::cos(80.0 * M_PI / 180.0), "elevation mapper",
+  TERRANAV_REQUIRE(o.allFinite() && n.z() > std::cos(kMaxFootprintTiltRad), "elevation mapper",
                    "fillFootprint",
                    "needs a finite base pose tilted by at most 80 degrees (its support plane as "
                    "a height map)",

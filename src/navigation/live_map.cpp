@@ -71,7 +71,10 @@ const ElevationMap& LiveMap::update(const Eigen::Isometry3d& true_base) {
   const PointCloud cloud = camera_.captureInSensorFrame(truth_, true_base * mount_, camera_rng_);
   const Eigen::Vector2d at = estimate.translation().head<2>();
   mapper_.predictMotion(at, odometry_.takeMotionCovariance());
-  mapper_.fillFootprint(estimate);
+  // A robot tipping over (on its side, on its roof) stands on no footprint; the run ends on the
+  // plant's tip event, and until then the scan still counts.
+  if (estimate.linear().col(2).normalized().z() > std::cos(ElevationMapper::kMaxFootprintTiltRad))
+    mapper_.fillFootprint(estimate);
   mapper_.integrate(cloud, estimate * mount_,
                     sensorPoseCovariance(odometry_.attitudeCovariance(),
                                          estimate.linear() * mount_.translation()));

@@ -33,6 +33,7 @@
 //    its horizontal covariance, weighted by their probability mass, with lower and upper bounds
 //    (Fankhauser 2018, "map fusion").
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -210,8 +211,10 @@ class ElevationMapper {
   /// the base frame's origin with the height of the plane through that origin normal to the
   /// base frame's z axis (the robot's support plane), variance footprint_fill.variance_m2. The
   /// first call uses startup_radius_m, later ones radius_m. Returns the cells filled (0 when
-  /// disabled). Throws InputError when the base is tilted by more than 80 degrees.
+  /// disabled). Throws InputError when the base is tilted by more than kMaxFootprintTiltRad.
   long fillFootprint(const Eigen::Isometry3d& base_in_map);
+  /// Beyond this tilt (80 degrees) a support plane is no height map: the robot is on its side.
+  static constexpr double kMaxFootprintTiltRad = 80.0 * M_PI / 180.0;
 
   /// The robot (now at robot_xy) moved with covariance `motion_covariance` since the last call
   /// (map frame, e.g. OdometrySimulator::takeMotionCovariance): every known cell's variance
