@@ -34,14 +34,15 @@ void runFollow(const FollowRunOptions& o, std::ostream& out) {
   const ControllerPreset& preset = f->preset;
   const ControllerSetup& setup = f->setup;
   const TerrainModel& safety = *f->safety;
-  const NavTask checked =
-      checkedTask(o.input, scenario, safety.validity(), FollowOptions{}.goal_tolerance_m,
-                  o.line_given, o.task_id, o.start, o.start_yaw_given, o.goal);
-  const NavTask* task = &checked;
-  const std::string what = o.line_given ? "start-goal" : "task " + std::to_string(task->id);
+  const NavTask task = o.line_given
+                           ? givenTask(o.input, scenario, o.start, o.start_yaw_given, o.goal)
+                           : findTask(scenario, o.input, o.task_id);
+  requireUsableTask(o.input, safety.validity(), task, FollowOptions{}.goal_tolerance_m,
+                    o.line_given ? "--start" : "--task", o.line_given ? "--goal" : "--task");
+  const std::string what = o.line_given ? "start-goal" : "task " + std::to_string(task.id);
   const auto plant = makePlant(kind, {&scenario.map, &scenario.solids, &scenario.robot},
-                               f->controller->params().limits, task->start, FollowOptions{}.dt);
-  const FollowResult r = followTask(*f->controller, safety.validity(), *task, *plant);
+                               f->controller->params().limits, task.start, FollowOptions{}.dt);
+  const FollowResult r = followTask(*f->controller, safety.validity(), task, *plant);
   out << "robot: " << setup.terrain.describeRobot() << ", plant: " << toString(kind) << "\n";
   printEvents(r.events, out);
 
@@ -62,7 +63,7 @@ void runFollow(const FollowRunOptions& o, std::ostream& out) {
   const std::string png =
       o.output.empty()
           ? "follow_" + displayName(scenario, o.input) + "_" +
-                (o.line_given ? "start_goal" : "task_" + std::to_string(task->id)) + ".png"
+                (o.line_given ? "start_goal" : "task_" + std::to_string(task.id)) + ".png"
           : o.output;
   viz::LayerFigureSpec spec;
   spec.title =
@@ -76,13 +77,13 @@ void runFollow(const FollowRunOptions& o, std::ostream& out) {
   straight.colour = {0.2, 0.2, 0.2, 0.8};
   straight.dashed = true;
   straight.width_px = 1.5;
-  figure.drawPath({task->start, task->goal}, straight);
+  figure.drawPath({task.start, task.goal}, straight);
   figure.addLegendEntry("start-goal line", straight);
   viz::LineStyle traj;
   traj.colour = {0.85, 0.1, 0.1, 1.0};
   figure.drawPath(r.trajectory, traj);
   figure.addLegendEntry("trajectory", traj);
-  viz::drawTasks(figure, {*task});
+  viz::drawTasks(figure, {task});
   figure.writePng(png);
   out << "wrote " << png << "\n";
   if (!o.csv.empty()) {

@@ -140,9 +140,12 @@ void runNavigation(const NavigationRunOptions& o, std::ostream& out) {
   options.unseen_cost_per_m = o.unseen_cost_per_m;
   options.validate("navigate --unseen-cost");
   if (!o.route) {  // a route's waypoints may sit on edges: the loop aims near them
+    const NavTask task = o.line_given
+                             ? givenTask(o.input, scenario, o.start, o.start_yaw_given, o.goal)
+                             : findTask(scenario, o.input, o.task_id);
     const TerrainModel truth(scenario.map, world.planning);
-    const NavTask task = checkedTask(o.input, scenario, truth.validity(), options.goal_tolerance_m,
-                                     o.line_given, o.task_id, o.start, o.start_yaw_given, o.goal);
+    requireUsableTask(o.input, truth.validity(), task, options.goal_tolerance_m,
+                      o.line_given ? "--start" : "--task", o.line_given ? "--goal" : "--task");
     start = task.start;
     waypoints = {task.goal};
   }

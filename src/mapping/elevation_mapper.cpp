@@ -329,13 +329,17 @@ IntegrationSummary ElevationMapper::integrate(const PointCloud& cloud_in_sensor,
   });
 }
 
+bool ElevationMapper::standsOnFootprint(const Eigen::Isometry3d& base_in_map) {
+  return base_in_map.translation().allFinite() &&
+         base_in_map.linear().col(2).normalized().z() > std::cos(80.0 * M_PI / 180.0);
+}
+
 long ElevationMapper::fillFootprint(const Eigen::Isometry3d& base_in_map) {
   // Support plane: through the base origin o, normal n = the base's z axis;
   // h(x, y) = o_z - (n_x (x - o_x) + n_y (y - o_y)) / n_z.
   const Eigen::Vector3d o = base_in_map.translation();
   const Eigen::Vector3d n = base_in_map.linear().col(2).normalized();
-  TERRANAV_REQUIRE(o.allFinite() && n.z() > std::cos(kMaxFootprintTiltRad), "elevation mapper",
-                   "fillFootprint",
+  TERRANAV_REQUIRE(standsOnFootprint(base_in_map), "elevation mapper", "fillFootprint",
                    "needs a finite base pose tilted by at most 80 degrees (its support plane as "
                    "a height map)",
                    toText(std::acos(std::clamp(n.z(), -1.0, 1.0))) + " rad");

@@ -73,8 +73,7 @@ const ElevationMap& LiveMap::update(const Eigen::Isometry3d& true_base) {
   mapper_.predictMotion(at, odometry_.takeMotionCovariance());
   // A robot tipping over (on its side, on its roof) stands on no footprint; the run ends on the
   // plant's tip event, and until then the scan still counts.
-  if (estimate.linear().col(2).normalized().z() > std::cos(ElevationMapper::kMaxFootprintTiltRad))
-    mapper_.fillFootprint(estimate);
+  if (ElevationMapper::standsOnFootprint(estimate)) mapper_.fillFootprint(estimate);
   mapper_.integrate(cloud, estimate * mount_,
                     sensorPoseCovariance(odometry_.attitudeCovariance(),
                                          estimate.linear() * mount_.translation()));

@@ -54,8 +54,9 @@ TEST(RobotCentricMap, AMovedWindowKeepsTheOverlappingCells) {
       if (was_inside) {
         ++overlap;
         // The ellipse's neighbours of a plane average back to the plane.
-        if (ix > 0 && ix + 1 < 16 && iy > 3 && iy + 1 < g.size_y)  // inside the overlap
+        if (ix > 0 && ix + 1 < 16 && iy > 3 && iy + 1 < g.size_y) {  // inside the overlap
           EXPECT_NEAR(fused.map.at(ix, iy), 0.01 * c.x() + 0.1 * c.y(), 1e-5) << ix << "," << iy;
+        }
       }
     }
   EXPECT_EQ(overlap, 16 * 13);

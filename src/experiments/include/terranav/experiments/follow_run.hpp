@@ -1,7 +1,6 @@
 #pragma once
 // One task of a scenario, or a start and goal on any map, with an MPPI controller preset
-// (`terranav follow`), printed and
-// rendered as a figure.
+// (`terranav follow`), printed and rendered as a figure.
 
 #include <cstdint>
 #include <iosfwd>

@@ -17,14 +17,17 @@ Scenario loadInput(const std::string& path, const std::string& authors_data_dir,
 /// The scenario's task with this id; InputError naming the input and --task otherwise.
 const NavTask& findTask(const Scenario& scenario, const std::string& input, int task_id);
 
-/// The start and goal a command drives, from --start/--goal (`line_given`; the start faces the
-/// goal unless its yaw is given) or from the scenario's task --task, checked for the robot on the
-/// ground truth: InputError naming the input and the option when either is off the map, the
-/// start is not a valid pose (on an obstacle or unknown cells, too steep), or no pose within
-/// `goal_tolerance_m` of the goal is valid at any heading.
-NavTask checkedTask(const std::string& input, const Scenario& scenario,
-                    const PoseValidity& validity, double goal_tolerance_m, bool line_given,
-                    int task_id, Pose2 start, bool start_yaw_given, const Pose2& goal);
+/// A start and goal given as --start and --goal, as a task (id -1): the start faces the goal
+/// unless its yaw is given. InputError naming the input and the option when either is off the
+/// map.
+NavTask givenTask(const std::string& input, const Scenario& scenario, Pose2 start,
+                  bool start_yaw_given, const Pose2& goal);
+
+/// InputError naming the input and `start_option` or `goal_option` unless the task's start is a
+/// valid pose for the robot (not on an obstacle or unknown cells, not too steep) and some pose
+/// within `goal_tolerance_m` of its goal is valid at some heading.
+void requireUsableTask(const std::string& input, const PoseValidity& validity, const NavTask& task,
+                       double goal_tolerance_m, const char* start_option, const char* goal_option);
 
 /// A display name for a loaded input: the scenario name, else the file name without folder.
 std::string displayName(const Scenario& scenario, const std::string& path);

@@ -1,10 +1,10 @@
 #pragma once
-// `terranav navigate`: one task, the whole route of a scenario, or a start and goal on any map,
-// in the closed loop (mapping and
-// planning about 1 Hz, the local controller at 10 Hz, on the map being built; navigation_loop.hpp),
-// printed with progress and written as files: the trajectory CSV (and, on the Bullet plant, the
-// 3D trajectory and the events), the updates' log, the final live map, a figure of the
-// trajectory over the final map with the route dashed, and optionally one frame per update.
+// `terranav navigate`: one task, the whole route of a scenario, or a start and goal on any map, in
+// the closed loop (mapping and planning about 1 Hz, the local controller at 10 Hz, on the map
+// being built; navigation_loop.hpp), printed with progress and written as files: the trajectory
+// CSV (and, on the Bullet plant, the 3D trajectory and the events), the updates' log, the final
+// live map, a figure of the trajectory over the final map with the route dashed, and optionally
+// one frame per update.
 
 #include <cstdint>
 #include <iosfwd>
@@ -43,8 +43,8 @@ struct NavigationRunOptions {
 };
 
 /// Runs it, prints one progress line per update and the outcome on `out`, writes the files.
-/// Throws InputError naming the option for a bad one (unless exactly one of task, route and
-/// start/goal; a start or goal off the map).
+/// Throws InputError naming the option for a bad one: not exactly one of task, route and
+/// start/goal, or a start or goal the robot cannot use (requireUsableTask).
 void runNavigation(const NavigationRunOptions& options, std::ostream& out);
 
 }  // namespace terranav

@@ -33,7 +33,6 @@
 //    its horizontal covariance, weighted by their probability mass, with lower and upper bounds
 //    (Fankhauser 2018, "map fusion").
 
-#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -211,10 +210,11 @@ class ElevationMapper {
   /// the base frame's origin with the height of the plane through that origin normal to the
   /// base frame's z axis (the robot's support plane), variance footprint_fill.variance_m2. The
   /// first call uses startup_radius_m, later ones radius_m. Returns the cells filled (0 when
-  /// disabled). Throws InputError when the base is tilted by more than kMaxFootprintTiltRad.
+  /// disabled). Throws InputError unless standsOnFootprint(base_in_map).
   long fillFootprint(const Eigen::Isometry3d& base_in_map);
-  /// Beyond this tilt (80 degrees) a support plane is no height map: the robot is on its side.
-  static constexpr double kMaxFootprintTiltRad = 80.0 * M_PI / 180.0;
+  /// A finite base tilted by at most 80 degrees: beyond that its support plane is no height map
+  /// (the robot lies on its side or its roof).
+  static bool standsOnFootprint(const Eigen::Isometry3d& base_in_map);
 
   /// The robot (now at robot_xy) moved with covariance `motion_covariance` since the last call
   /// (map frame, e.g. OdometrySimulator::takeMotionCovariance): every known cell's variance
