@@ -33,8 +33,8 @@ WorldFeatures sim_worldFeatures(const Scenario& scenario) {
   // scenarios/sim_world.yaml: the pit and ledge primitives on the platform and the steep ramp's
   // extent (from x = 1.5 to its foot at 2.097, as wide as the platform).
   WorldFeatures f;
-  f.pit = {{0.30, 1.34}, {0.60, 1.64}};
-  f.ledge = {{-0.60, 1.40}, {-0.56, 1.60}};
+  f.pit = {{0.30, 1.28}, {0.60, 1.58}};
+  f.ledge = {{-0.60, 1.22}, {-0.56, 1.42}};
   f.steep_ramp = {{1.5, 1.0}, {2.097, 2.0}};
   for (const SolidBox& s : scenario.solids)
     if (s.bottom_m < 0.01 && s.top_m > 0.05 && s.top_m < 0.3) f.bricks.push_back(s.footprint);
@@ -196,10 +196,12 @@ std::string claimsTable(const std::vector<RunRecord>& runs, const std::string& r
       k += km;
     }
     if (n == 0) continue;
+    // "Most runs": the 95 % Wilson interval of the share lies above one half.
     md << "| " << c.text << " | " << per << " | "
-       << (k == n   ? "reproduced"
-           : k == 0 ? "**not reproduced**"
-                    : "partly")
+       << (k == n                           ? "reproduced"
+           : wilsonInterval(k, n).low > 0.5 ? "reproduced in most runs"
+           : k == 0                         ? "**not reproduced**"
+                                            : "partly")
        << " |\n";
   }
   return md.str();
@@ -302,7 +304,9 @@ std::string writeReport(const Table2Options& o, const Scenario& scenario,
         "0.2 m from `sim_robot`); DWA runs on the live map binarised by Slope-Traversability "
         "with unknown cells blocked and 0.25 m inflation. Reference: the paper's straight line "
         "to the next waypoint, or Theta* on the live map. Intervals: 95 % (Wilson for the "
-        "completion rate, Student's t for means over all runs).\n\n";
+        "completion rate, Student's t for means over all runs). An outcome is reproduced when it "
+        "holds in every run, in most runs when the Wilson interval of its share lies above one "
+        "half.\n\n";
   for (const std::string& ref : refs)
     md << "## Outcomes, " << (ref == "route" ? "route line (paper's protocol)" : "global path")
        << "\n\n"

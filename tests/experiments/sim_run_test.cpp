@@ -25,7 +25,7 @@ TEST(SimRun, APathOnThePlatformWritesTrajectoryEventsAndBothViews) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   {
-    std::ofstream(dir / "path.csv") << "x,y\n-1.2,1.5\n-0.2,1.5\n";  // across the ledge
+    std::ofstream(dir / "path.csv") << "x,y\n-1.2,1.3\n-0.2,1.3\n";  // across the ledge
   }
   for (const char* plant : {"bullet", "kinematic"}) {
     SimRunOptions o;
@@ -40,7 +40,7 @@ TEST(SimRun, APathOnThePlatformWritesTrajectoryEventsAndBothViews) {
     for (const char* f : {"trajectory.csv", "trajectory_2d.csv", "events.txt", "sim.png"})
       EXPECT_TRUE(fs::exists(dir / plant / f)) << plant << " " << f;
     const viz::RasterImage png = viz::readPng((dir / plant / "sim.png").string());
-    // The top view of the 10 m x 6 m world is about 900 x 520 px; the side view adds 300 px.
+    // The top view of the 8 m x 8 m world is about 900 x 900 px; the side view adds 300 px.
     EXPECT_EQ(png.width, 900);
     EXPECT_GT(png.height, 800) << plant;
   }
