@@ -27,10 +27,10 @@ terrain:
     - {type: ramp, from: [0.0, -2.317], to: [0.0, 1.0], width: 3.0, base: 0.0, rise: 0.4}
     # Steep ramp, 0.59 rad, onto the +x end: length 0.4 / tan(0.59) = 0.597 m, ground at x = 2.097.
     - {type: ramp, from: [2.097, 1.5], to: [1.5, 1.5], width: 1.0, base: 0.0, rise: 0.4}
-    # Ledge 3 x 20 cm, 1.5 cm high, and pit 30 x 30 cm, 2.5 cm deep, across the route's
-    # segment along the platform.
-    - {type: plateau, min: [-0.60, 1.22], max: [-0.56, 1.42], height: 0.015}
-    - {type: pit, min: [0.30, 1.28], max: [0.60, 1.58], depth: 0.025}
+    # Ledge 3 x 20 cm, 1.5 cm high, and pit 30 x 30 cm, 2.5 cm deep, on the platform's centre
+    # line, where the robot runs once it has turned east after waypoint 1.
+    - {type: plateau, min: [-0.22, 1.40], max: [-0.18, 1.60], height: 0.015}
+    - {type: pit, min: [0.30, 1.34], max: [0.60, 1.64], depth: 0.025}
     # Bricks on the ground, 40 x 20 cm, one across the middle of each looping segment of the
     # route, heights from 8 to 27 cm (all taller than the 2 cm clearance: impassable, as in the
     # paper).
@@ -45,7 +45,7 @@ tasks:
   route:
     waypoints:
       - [-1.0, -2.8]   # start on the ground in front of the gentle ramp
-      - [-1.0, 1.25]   # 1: up the gentle ramp onto the platform
+      - [-1.0, 1.1]    # 1: up the gentle ramp onto the platform
       - [1.0, 1.5]     # 2: along the platform across the ledge and the pit, to its +x end
       - [0.6, -2.75]   # 3: down the gentle ramp to the ground, beside the steep ramp
       - [1.9, -2.6]    # 4: loops on the ground ...

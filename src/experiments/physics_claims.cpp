@@ -173,7 +173,7 @@ ClaimResult ledgeAndPit(const Scenario& w) {
     const TrajectoryCheck t = drive(w, {w.route[1], w.route[2]}, v);
     double lo = INFINITY, hi = -INFINITY;
     for (const PoseSample3& p : t.executed)
-      if (p.x > -0.8 && p.x < 0.8) {  // over the ledge (x -0.60) and the pit (x 0.30 .. 0.60)
+      if (p.x > -0.8 && p.x < 0.8) {  // over the ledge (x -0.20) and the pit (x 0.30 .. 0.60)
         lo = std::min(lo, p.pitch);
         hi = std::max(hi, p.pitch);
       }

@@ -33,8 +33,8 @@ WorldFeatures sim_worldFeatures(const Scenario& scenario) {
   // scenarios/sim_world.yaml: the pit and ledge primitives on the platform and the steep ramp's
   // extent (from x = 1.5 to its foot at 2.097, as wide as the platform).
   WorldFeatures f;
-  f.pit = {{0.30, 1.28}, {0.60, 1.58}};
-  f.ledge = {{-0.60, 1.22}, {-0.56, 1.42}};
+  f.pit = {{0.30, 1.34}, {0.60, 1.64}};
+  f.ledge = {{-0.22, 1.40}, {-0.18, 1.60}};
   f.steep_ramp = {{1.5, 1.0}, {2.097, 2.0}};
   for (const SolidBox& s : scenario.solids)
     if (s.bottom_m < 0.01 && s.top_m > 0.05 && s.top_m < 0.3) f.bricks.push_back(s.footprint);

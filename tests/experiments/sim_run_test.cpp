@@ -25,7 +25,7 @@ TEST(SimRun, APathOnThePlatformWritesTrajectoryEventsAndBothViews) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   {
-    std::ofstream(dir / "path.csv") << "x,y\n-1.2,1.3\n-0.2,1.3\n";  // across the ledge
+    std::ofstream(dir / "path.csv") << "x,y\n-1.2,1.5\n0.0,1.5\n";  // across the ledge
   }
   for (const char* plant : {"bullet", "kinematic"}) {
     SimRunOptions o;

@@ -164,7 +164,7 @@ TEST_F(ScenarioTest, SimWorldHasPlatformRampsAndATenSegmentRoute) {
   EXPECT_DOUBLE_EQ(s.map.resolution(), 0.02);
   EXPECT_NEAR(*s.map.cellHeightAt({0.01, 1.21}), 0.4, 1e-6);     // platform
   EXPECT_NEAR(*s.map.cellHeightAt({0.45, 1.51}), 0.375, 1e-6);   // pit, 2.5 cm
-  EXPECT_NEAR(*s.map.cellHeightAt({-0.59, 1.31}), 0.415, 1e-6);  // ledge, 1.5 cm
+  EXPECT_NEAR(*s.map.cellHeightAt({-0.19, 1.51}), 0.415, 1e-6);  // ledge, 1.5 cm
   // Gentle ramp 0.12 rad and steep ramp 0.59 rad (slopes measured on the map).
   const double gentle = (*s.map.heightAt({0.0, 0.0}) - *s.map.heightAt({0.0, -2.0})) / 2.0;
   EXPECT_NEAR(std::atan(gentle), 0.12, 1e-3);
