@@ -50,6 +50,11 @@ struct RunRecord {
 /// The events of a trajectory against the features.
 void detectEvents(const WorldFeatures& features, RunRecord& r);
 
+/// The verdict on a paper's outcome that holds in `holds` of `runs` runs: reproduced (every run),
+/// reproduced in most runs (the 95 % Wilson interval of the share above one half), partly, or
+/// not reproduced (none).
+std::string outcomeVerdict(int holds, int runs);
+
 /// Display name of a method and reference, e.g. "MPPI-SR, route line".
 std::string label(const std::string& method, const std::string& reference);
 

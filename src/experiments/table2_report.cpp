@@ -65,6 +65,12 @@ void detectEvents(const WorldFeatures& f, RunRecord& r) {
       r.end_to_brick_m = std::min(r.end_to_brick_m, distanceToBox(b, t.back().position()));
 }
 
+std::string outcomeVerdict(int holds, int runs) {
+  if (holds == runs) return "reproduced";
+  if (wilsonInterval(holds, runs).low > 0.5) return "reproduced in most runs";
+  return holds == 0 ? "**not reproduced**" : "partly";
+}
+
 std::string label(const std::string& method, const std::string& reference) {
   const std::string m = method == "mppi_sr" ? "MPPI-SR" : method == "mppi_st" ? "MPPI-ST" : "DWA";
   return m + (reference == "route" ? ", route line" : ", global path");
@@ -196,13 +202,7 @@ std::string claimsTable(const std::vector<RunRecord>& runs, const std::string& r
       k += km;
     }
     if (n == 0) continue;
-    // "Most runs": the 95 % Wilson interval of the share lies above one half.
-    md << "| " << c.text << " | " << per << " | "
-       << (k == n                           ? "reproduced"
-           : wilsonInterval(k, n).low > 0.5 ? "reproduced in most runs"
-           : k == 0                         ? "**not reproduced**"
-                                            : "partly")
-       << " |\n";
+    md << "| " << c.text << " | " << per << " | " << outcomeVerdict(k, n) << " |\n";
   }
   return md.str();
 }

@@ -1,8 +1,11 @@
 // bench table2 end to end on a short budget: the files are written, the outcome table names the
 // paper's claims, a rerun resumes every run from the store, the event detector finds the pit,
-// the ledge and a brick on hand-made trajectories, and bad options are rejected by name.
+// the ledge and a brick on hand-made trajectories, the verdicts' thresholds, the report's
+// feature boxes agree with sim_world, and bad options are rejected by name.
 
+#include <cmath>
 #include <filesystem>
+#include <functional>
 #include <sstream>
 #include <string>
 
@@ -75,6 +78,45 @@ TEST(Table2, DetectsThePitTheLedgeAndABrick) {
   ASSERT_TRUE(table2::RunRecord::parse(beside.serialise(), back));
   EXPECT_EQ(back.trajectory.size(), 3u);
   EXPECT_TRUE(back.touched_brick);
+}
+
+TEST(Table2, VerdictsNeedEveryRunOrAClearMajority) {
+  EXPECT_EQ(table2::outcomeVerdict(30, 30), "reproduced");
+  EXPECT_EQ(table2::outcomeVerdict(56, 60), "reproduced in most runs");
+  EXPECT_EQ(table2::outcomeVerdict(21, 30), "reproduced in most runs");  // Wilson low 0.52
+  EXPECT_EQ(table2::outcomeVerdict(20, 30), "partly");                   // Wilson low 0.49
+  EXPECT_EQ(table2::outcomeVerdict(1, 30), "partly");
+  EXPECT_EQ(table2::outcomeVerdict(0, 30), "**not reproduced**");
+}
+
+TEST(Table2, FeatureBoxesMatchTheWorld) {
+  // The report's pit, ledge and steep ramp are the primitives of scenarios/sim_world.yaml: every
+  // cell inside the pit lies 2.5 cm below the platform, inside the ledge 1.5 cm above it, and
+  // the steep ramp falls at 0.59 rad along x; there are five bricks.
+  const Scenario s =
+      loadScenario(std::string(TERRANAV_SOURCE_DIR) + "/scenarios/sim_world.yaml", {});
+  const table2::WorldFeatures f = table2::sim_worldFeatures(s);
+  const double r = s.map.resolution();
+  const auto each = [&](const Box2& b, const std::function<void(const Eigen::Vector2d&)>& fn) {
+    for (double x = b.min.x() + 0.5 * r; x < b.max.x(); x += r)
+      for (double y = b.min.y() + 0.5 * r; y < b.max.y(); y += r) fn({x, y});
+  };
+  int pit = 0, ledge = 0;
+  each(f.pit, [&](const Eigen::Vector2d& p) {
+    EXPECT_NEAR(*s.map.cellHeightAt(p), 0.375, 1e-6) << p.transpose();
+    ++pit;
+  });
+  each(f.ledge, [&](const Eigen::Vector2d& p) {
+    EXPECT_NEAR(*s.map.cellHeightAt(p), 0.415, 1e-6) << p.transpose();
+    ++ledge;
+  });
+  EXPECT_GE(pit, 200);
+  EXPECT_GE(ledge, 10);
+  const Eigen::Vector2d mid = 0.5 * (f.steep_ramp.min + f.steep_ramp.max);
+  const double drop = *s.map.heightAt(mid - Eigen::Vector2d(0.1, 0)) -
+                      *s.map.heightAt(mid + Eigen::Vector2d(0.1, 0));
+  EXPECT_NEAR(std::atan(drop / 0.2), 0.59, 1e-3);
+  EXPECT_EQ(f.bricks.size(), 5u);
 }
 
 TEST(Table2, RejectsUnknownMethodsAndReferences) {
