@@ -46,13 +46,12 @@ namespace {
 bool validPoseNear(const PoseValidity& validity, const Pose2& at, double radius) {
   const int rings = static_cast<int>(std::floor(radius / 0.05 + 1e-9));
   for (int ring = 0; ring <= rings; ++ring)
-    for (int k = 0; k < (ring == 0 ? 1 : 8); ++k)
-      for (int h = 0; h < 16; ++h) {
-        const double r = 0.05 * ring, a = k * M_PI / 4;
-        if (validity.check({at.x + r * std::cos(a), at.y + r * std::sin(a), h * M_PI / 8}) ==
-            PoseFault::kNone)
-          return true;
-      }
+    for (int k = 0; k < (ring == 0 ? 1 : 8); ++k) {
+      const double r = 0.05 * ring, a = k * M_PI / 4;
+      const double x = at.x + r * std::cos(a), y = at.y + r * std::sin(a);
+      for (int h = 0; h < 16; ++h)
+        if (validity.check({x, y, h * M_PI / 8}) == PoseFault::kNone) return true;
+    }
   return false;
 }
 
