@@ -36,10 +36,23 @@ const ParamTable<CostTerm>& weightTable() {
   return table;
 }
 
+// Written only when not the default, so the files of configurations without it keep their text.
+const ParamTable<TermSettings>& unknownTable() {
+  static const ParamTable<TermSettings> table =
+      ParamTable<TermSettings>().choice("unknown_cells", &TermSettings::unknown_cells,
+                                        {{"untraversable", UnknownCells::kUntraversable},
+                                         {"collision", UnknownCells::kCollision},
+                                         {"traversable", UnknownCells::kTraversable}});
+  return table;
+}
+
 void readTerm(const ConfigNode& node, TermSettings& term) {
   std::vector<std::string> own;
   for (const TermParamSpec& p : term.spec->params) own.emplace_back(p.key);
-  weightTable().readStrict(node, term, own);
+  std::vector<std::string> extra = unknownTable().keys();
+  extra.insert(extra.end(), own.begin(), own.end());
+  weightTable().readStrict(node, term, extra);
+  unknownTable().read(node, term);
   for (std::size_t i = 0; i < own.size(); ++i) node.read(own[i], term.values[i]);
   term.source = node.source() + ": " + node.path();
 }
@@ -118,6 +131,8 @@ void writeCostParams(const CostParams& p, std::ostream& out, const std::string& 
     out << indent << t.spec->name << ": {" << weightTable().inlineText(t);
     for (std::size_t i = 0; i < t.values.size(); ++i)
       out << ", " << t.spec->params[i].key << ": " << numberText(t.values[i]);
+    if (t.unknown_cells != UnknownCells::kUntraversable)
+      out << ", " << unknownTable().inlineText(t);
     out << "}\n";
   }
 }
@@ -140,6 +155,18 @@ const char* toString(TerrainMethod method) {
 
 const char* toString(TerrainEvaluation evaluation) {
   return evaluation == TerrainEvaluation::kPrecomputed ? "precomputed" : "reference";
+}
+
+const char* toString(UnknownCells unknown_cells) {
+  switch (unknown_cells) {
+    case UnknownCells::kUntraversable:
+      return "untraversable";
+    case UnknownCells::kCollision:
+      return "collision";
+    case UnknownCells::kTraversable:
+      return "traversable";
+  }
+  return "?";
 }
 
 }  // namespace terranav

@@ -30,6 +30,7 @@ unsigned terrainNeeds(const CostParams& params) {
     if (params.isActive(t)) {
       const std::unique_ptr<CostTermModel> model = t.spec->make(t, context);
       if (model->isTerrain()) needs |= model->needs();
+      if (t.unknown_cells != UnknownCells::kUntraversable) needs |= kNeedsKnownOnly;
     }
   return needs;
 }
@@ -50,13 +51,18 @@ TerrainCostModel::TerrainCostModel(const ElevationMap& map, const TerrainLayers&
   for (const TermSettings& t : params_.terms) {
     if (!params_.isActive(t)) continue;
     ActiveTerm a{&t, t.spec->make(t, context)};
+    TERRANAV_REQUIRE(a.model->isTerrain() || t.unknown_cells == UnknownCells::kUntraversable,
+                     t.source, "unknown_cells", "only terrain terms read map cells",
+                     toString(t.unknown_cells));
     if (a.model->isTerrain()) {
       TERRANAV_REQUIRE(static_cast<int>(terrain_terms_.size()) < kMaxTerrainTerms, t.source,
                        t.spec->name, "too many terrain terms at once",
                        toText(terrain_terms_.size() + 1));
       a.model->slot = static_cast<int>(terrain_terms_.size());
       terrain_terms_.push_back(a.model.get());
+      unknown_cells_.push_back(t.unknown_cells);
       needs_ |= a.model->needs();
+      if (t.unknown_cells != UnknownCells::kUntraversable) needs_ |= kNeedsKnownOnly;
     }
     terms_.push_back(std::move(a));
   }
@@ -66,6 +72,17 @@ TerrainCostModel::TerrainCostModel(const ElevationMap& map, const TerrainLayers&
                        "neighbour_step_layer");
   requireOptionalLayer(kNeedsHeightStd, layers.max_height_std_m, "max_height_std_m",
                        "height_std_layer");
+  // With unknown cells traversable for the analysis itself, its layers are the known-only ones.
+  separate_known_only_ = (needs_ & kNeedsKnownOnly) && !layers.params.unknown_is_traversable;
+  if (separate_known_only_) {
+    const TerrainLayers::KnownOnly& k = layers.known_only;
+    TERRANAV_REQUIRE(matches(k.slope_rad) && matches(k.roughness_m) && matches(k.traversable) &&
+                         matches(k.distance_to_untraversable_m),
+                     "terrain cost model", "known_only",
+                     "a term reads unknown cells as traversable; analyse with "
+                     "TerrainAnalysisParams::known_only_layers (TerrainSetup::resolved() sets it)",
+                     toText(k.traversable.rows()) + "x" + toText(k.traversable.cols()));
+  }
   stride_ = static_cast<int>(terrain_terms_.size()) + 1;
   origin_x_ = static_cast<float>(g.origin.x());
   origin_y_ = static_cast<float>(g.origin.y());
@@ -95,8 +112,7 @@ void TerrainCostModel::buildTable() {
   table_.assign((static_cast<std::size_t>(g.cellCount()) + 1) * stride_, 0.0f);
   for (int iy = 0; iy < g.size_y; ++iy) {
     for (int ix = 0; ix < g.size_x; ++ix) {
-      const TerrainState s =
-          evaluate(inputsAt(ix, iy, 0, 0, TerrainEvaluation::kPrecomputed), map_.isKnown(ix, iy));
+      const TerrainState s = evaluate(ix, iy, 0, 0, TerrainEvaluation::kPrecomputed);
       float* r = table_.data() + static_cast<std::size_t>(ix + size_x_ * iy) * stride_;
       // Non-finite values enter the table as 0 with the collision flag set, so sums stay finite.
       for (int j = 0; j < s.value_count; ++j) r[j] = std::isfinite(s.values[j]) ? s.values[j] : 0;
@@ -114,13 +130,18 @@ int TerrainCostModel::termIndex(const std::string& name) const {
   return -1;
 }
 
-TerrainInputs TerrainCostModel::inputsAt(int ix, int iy, double x, double y,
-                                         TerrainEvaluation mode) const {
-  // The optional layers exist only when a term reads them.
-  TerrainInputs in{layers_.slope_rad(ix, iy), layers_.roughness_m(ix, iy),
-                   layers_.distance_to_untraversable_m(ix, iy),
-                   (needs_ & kNeedsNeighbourStep) ? layers_.max_neighbour_step_m(ix, iy) : kNaNf,
-                   (needs_ & kNeedsHeightStd) ? layers_.max_height_std_m(ix, iy) : kNaNf};
+TerrainInputs TerrainCostModel::inputsAt(int ix, int iy, double x, double y, TerrainEvaluation mode,
+                                         bool known_only) const {
+  // The optional layers exist only when a term reads them. The neighbour step and height
+  // deviation read known cells only, in both readings.
+  const bool k = known_only && separate_known_only_;
+  const TerrainLayers::KnownOnly& ko = layers_.known_only;
+  TerrainInputs in{
+      k ? ko.slope_rad(ix, iy) : layers_.slope_rad(ix, iy),
+      k ? ko.roughness_m(ix, iy) : layers_.roughness_m(ix, iy),
+      k ? ko.distance_to_untraversable_m(ix, iy) : layers_.distance_to_untraversable_m(ix, iy),
+      (needs_ & kNeedsNeighbourStep) ? layers_.max_neighbour_step_m(ix, iy) : kNaNf,
+      (needs_ & kNeedsHeightStd) ? layers_.max_height_std_m(ix, iy) : kNaNf};
   if (mode == TerrainEvaluation::kPrecomputed) return in;
   // Reference mode: the paper's literal per-point formulas at the exact position, for the
   // inputs the active terms read.
@@ -132,27 +153,34 @@ TerrainInputs TerrainCostModel::inputsAt(int ix, int iy, double x, double y,
     in.height_std_m = static_cast<float>(referenceMaxHeightStd(map_, {x, y}, r));
   if (needs_ & kNeedsPlaneFit) {
     const PlaneFit fit = referencePlaneFit(map_, {x, y}, params_.footprint_radius_m,
-                                           layers_.params.unknown_is_traversable);
+                                           k || layers_.params.unknown_is_traversable);
     if (fit.valid) {
       in.slope_rad = static_cast<float>(fit.slope_rad);
       in.roughness_m = static_cast<float>(fit.roughness_m);
     }
   }
   if (needs_ & kNeedsClearance)
-    in.clearance_m = static_cast<float>(
-        referenceDistanceToBlocked(layers_.traversable, map_.geometry(), {x, y}));
+    in.clearance_m = static_cast<float>(referenceDistanceToBlocked(
+        k ? ko.traversable : layers_.traversable, map_.geometry(), {x, y}));
   return in;
 }
 
-TerrainState TerrainCostModel::evaluate(const TerrainInputs& in, bool known) const {
+TerrainState TerrainCostModel::evaluate(int ix, int iy, double x, double y,
+                                        TerrainEvaluation mode) const {
+  const TerrainInputs in = inputsAt(ix, iy, x, y, mode, false);
+  const TerrainInputs known_in = separate_known_only_ ? inputsAt(ix, iy, x, y, mode, true) : in;
   TerrainState s;
   s.inputs = in;
-  s.known = known;
-  s.collision = !known;
+  s.known = map_.isKnown(ix, iy);
+  s.collision = !s.known;
   s.value_count = static_cast<int>(terrain_terms_.size());
   for (std::size_t j = 0; j < terrain_terms_.size(); ++j) {
-    s.values[j] = terrain_terms_[j]->cellValue(in);
-    if (terrain_terms_[j]->cellCollision(in)) s.collision = true;
+    const CostTermModel& term = *terrain_terms_[j];
+    const UnknownCells u = unknown_cells_[j];
+    s.values[j] = term.cellValue(u == UnknownCells::kUntraversable ? in : known_in);
+    if ((u != UnknownCells::kTraversable && term.cellCollision(in)) ||
+        (u != UnknownCells::kUntraversable && term.cellCollision(known_in)))
+      s.collision = true;
   }
   if (params_.method == TerrainMethod::kSlopeRoughness && params_.require_clearance &&
       !(in.clearance_m >= params_.footprint_radius_m))
@@ -175,7 +203,7 @@ TerrainState TerrainCostModel::stateAt(double x, double y, TerrainEvaluation mod
       off.values[j] = terrain_terms_[j]->offMapValue();
     return off;
   }
-  return evaluate(inputsAt(cell->ix, cell->iy, x, y, mode), map_.isKnown(cell->ix, cell->iy));
+  return evaluate(cell->ix, cell->iy, x, y, mode);
 }
 
 void TerrainCostModel::rowsAt(const float* x, const float* y, int n, const float** rows) const {

@@ -21,6 +21,7 @@ TerrainSetup TerrainSetup::resolved() const {
   const unsigned needs = terrainNeeds(s.costs);
   s.analysis.neighbour_step_layer |= (needs & kNeedsNeighbourStep) != 0;
   s.analysis.height_std_layer |= (needs & kNeedsHeightStd) != 0;
+  s.analysis.known_only_layers |= (needs & kNeedsKnownOnly) != 0;
   s.analysis.validate("terrain analysis");
   s.validity.validate("validity");
   return s;

@@ -5,11 +5,13 @@
 # Table 1 value, kept in sim_robot) makes every cell of the 0.59 rad ramp a collision, yet the
 # paper's robot leaves the platform "crossing a small part of the steep ramp"; 0.62 rad lies
 # below the robot's static tip-over angle over its axle, atan(0.055 / 0.07) = 0.67 rad.
-# Unknown cells of the live map count as traversable for the terrain analysis (a state on an
-# unknown cell is still a collision). Counted as untraversable, as in Table 1's presets, every
-# unseen patch of the live map carries the Slope-Traversability term's 0.75 m band, and MPPI-ST
+# The Slope-Traversability term reads the live map's unknown cells as traversable
+# (unknown_cells: traversable; a state on an unknown cell is still a collision). Read as
+# untraversable, the default, every unseen patch carries the term's 0.75 m band, and MPPI-ST
 # crawled the route at 0.15 m/s (182 s against the paper's 119 s; on the ground truth it drives
-# 0.34-0.37 m/s). The paper does not say how its cost read unseen cells.
+# 0.34-0.37 m/s). With unknown_cells: collision (unseen cells in the footprint are a collision,
+# but no band) it completed 10 of 12 trial runs (seeds 0-2, 4-12), in 28.5 m and 150 s on
+# average: the paper's 119 s lies between. The paper does not say how its cost read unseen cells.
 name: table2_st
 description: "MPPI-ST of the paper's Table 2 (300 x 30 samples)"
 robot_overrides: {max_slope_rad: 0.62}
@@ -34,11 +36,10 @@ costs:
   goal_angle: {enabled: true, cost_weight: 1.0, cost_power: 1.0, threshold: 0.2}   # goal_angle_cost_*
   backward: {enabled: true, cost_weight: 50.0, cost_power: 1.0}    # backward_motion_cost_weight
   control_effort: {enabled: false, cost_weight: 1.0, cost_power: 1.0}
-  slope_traversability: {enabled: true, cost_weight: 20.0, cost_power: 1.0, inflation_radius: 0.75}  # slope_traversability_cost_*
+  slope_traversability: {enabled: true, cost_weight: 20.0, cost_power: 1.0, inflation_radius: 0.75, unknown_cells: traversable}  # slope_traversability_cost_*
   slope: {enabled: true, cost_weight: 10.0, cost_power: 1.0}       # slope_cost_*
   roughness: {enabled: true, cost_weight: 1000.0, cost_power: 1.0} # roughness_cost_*
 terrain:
-  unknown_is_traversable: true
   sock_delta_m: 0.15       # slope_traversability_delta
   sock_lambda: 5.0         # slope_traversability_lambda
   sock_alpha: 0.5          # slope_traversability_alpha

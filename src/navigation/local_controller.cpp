@@ -13,10 +13,11 @@ class MppiLocalController final : public LocalController {
  public:
   MppiLocalController(std::string name, const ControllerSetup& setup, std::uint64_t seed)
       : name_(std::move(name)), setup_(setup.terrain), params_(setup.mppi) {
-    // The live map's unknown cells stay untraversable for the terrain measures too: a footprint
-    // that reaches unseen ground is a collision. Beyond a drop (the platform's edge seen from
-    // above) the lower ground stays unseen, and a fit over the known cells alone would call the
-    // edge flat: in Bullet the robot then drove off it.
+    // Each terrain term reads the live map's unknown cells as its unknown_cells says. The
+    // default keeps them untraversable, so a footprint that reaches unseen ground is a
+    // collision: beyond a drop (the platform's edge seen from above) the lower ground stays
+    // unseen, and a fit over the known cells alone would call the edge flat (in Bullet the robot
+    // then drove off it).
     params_.seed = seed;
   }
 

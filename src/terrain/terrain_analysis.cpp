@@ -68,6 +68,22 @@ void analyzeTerrain(const ElevationMap& map, const TerrainAnalysisParams& params
     computeHeightStdLayer(map, params, layers.max_height_std_m);
   else
     layers.max_height_std_m.resize(0, 0);
+  TerrainLayers::KnownOnly& k = layers.known_only;
+  if (params.known_only_layers && !params.unknown_is_traversable) {
+    TerrainAnalysisParams lenient = params;
+    lenient.unknown_is_traversable = true;
+    computePlaneFitLayers(map, lenient, k.slope_rad, k.roughness_m);
+    // Sock's undecided cells (S NaN) are exactly those the lenient mask frees.
+    k.traversable = layers.traversable;
+    for (Eigen::Index i = 0; i < k.traversable.size(); ++i)
+      if (std::isnan(layers.sock_score.data()[i])) k.traversable.data()[i] = 1;
+    distanceToBlocked(k.traversable, map.resolution(), k.distance_to_untraversable_m);
+  } else {
+    k.slope_rad.resize(0, 0);
+    k.roughness_m.resize(0, 0);
+    k.traversable.resize(0, 0);
+    k.distance_to_untraversable_m.resize(0, 0);
+  }
 }
 
 TerrainLayers analyzeTerrain(const ElevationMap& map, const TerrainAnalysisParams& params) {

@@ -49,9 +49,10 @@ inline bool collisionAt(const TerrainModel& model, int ix, int iy) {
   return model.costModel().stateAt(c.x(), c.y()).collision;
 }
 
-/// Expects the precomputed and the reference evaluation to give the same values and collision
-/// at the centre of every cell (the disks then coincide).
-inline void expectReferenceAgreesAtCellCentres(const TerrainModel& model) {
+/// Expects the precomputed and the reference evaluation to give the same values (within
+/// `tolerance`: float rounding of distances and fits) and collision at the centre of every cell
+/// (the disks then coincide).
+inline void expectReferenceAgreesAtCellCentres(const TerrainModel& model, float tolerance = 0.0f) {
   const TerrainCostModel& costs = model.costModel();
   int values = 0;
   for (int iy = 0; iy < model.map().sizeY(); ++iy)
@@ -63,7 +64,8 @@ inline void expectReferenceAgreesAtCellCentres(const TerrainModel& model) {
       ASSERT_EQ(a.value_count, b.value_count);
       for (int j = 0; j < a.value_count; ++j) {
         if (std::isnan(a.values[j]) && std::isnan(b.values[j])) continue;
-        ASSERT_EQ(a.values[j], b.values[j]) << "term " << j << " at " << ix << "," << iy;
+        ASSERT_NEAR(a.values[j], b.values[j], tolerance)
+            << "term " << j << " at " << ix << "," << iy;
         ++values;
       }
     }

@@ -34,6 +34,16 @@ enum class TerrainEvaluation {
 /// active only under it.
 enum class TerrainMethod { kNone, kSlopeTraversability, kSlopeRoughness };
 
+/// How a terrain term reads the map's unknown cells (costs.<term>.unknown_cells). The
+/// analysis layers count them as untraversable: a clearance stops at them, a plane fit whose
+/// disk holds one is NaN; the known-only layers (TerrainLayers::known_only) count them as
+/// traversable. A state on an unknown cell is a collision whatever the choice.
+enum class UnknownCells {
+  kUntraversable,  ///< value and collision from the analysis layers
+  kCollision,      ///< collision from either, value from the known-only layers
+  kTraversable,    ///< value and collision from the known-only layers
+};
+
 /// alpha * S^beta when enabled.
 struct CostTerm {
   bool enabled = true;
@@ -50,7 +60,8 @@ struct CostTerm {
 /// One registered term's settings.
 struct TermSettings : CostTerm {
   const TermRegistration* spec = nullptr;
-  std::vector<double> values;    ///< the term's own parameters, in spec->params order
+  std::vector<double> values;  ///< the term's own parameters, in spec->params order
+  UnknownCells unknown_cells = UnknownCells::kUntraversable;  ///< terrain terms only
   std::string source = "costs";  ///< where the settings were read, for messages
   /// A parameter by key; throws InputError for an unknown key.
   double param(const char* key) const;
@@ -100,7 +111,8 @@ struct CostParams {
 /// Reads a `costs:` mapping strictly (unknown keys are errors listing the valid ones): method
 /// (none|slope_traversability|slope_roughness), aggregation (sum|max), evaluation
 /// (precomputed|reference), collision_cost, require_clearance, and per term a mapping
-/// {enabled, cost_weight, cost_power, <its parameters>}. Missing keys keep `defaults`.
+/// {enabled, cost_weight, cost_power, unknown_cells (untraversable|collision|traversable),
+/// <its parameters>}. Missing keys keep `defaults`.
 CostParams readCostParams(const ConfigNode& node, const CostParams& defaults = CostParams());
 /// The `costs:` mapping in the layout readCostParams reads, each line prefixed by `indent`.
 void writeCostParams(const CostParams& params, std::ostream& out, const std::string& indent);
@@ -109,5 +121,6 @@ void writeCostParams(const CostParams& params, std::ostream& out, const std::str
 const char* toString(Aggregation aggregation);
 const char* toString(TerrainMethod method);
 const char* toString(TerrainEvaluation evaluation);
+const char* toString(UnknownCells unknown_cells);
 
 }  // namespace terranav

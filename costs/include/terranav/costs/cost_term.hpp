@@ -61,6 +61,9 @@ enum TerrainNeed : unsigned {
   kNeedsClearance = 2,
   kNeedsNeighbourStep = 4,
   kNeedsHeightStd = 8,
+  /// The known-only layers (set by the cost model for a term whose unknown_cells is not
+  /// untraversable, never by a term's needs()).
+  kNeedsKnownOnly = 16,
 };
 
 /// Robot values every term may use (from RobotParams, through CostParams).

@@ -6,7 +6,8 @@
 // the collision flag; one nearest-cell lookup per state reads it (precomputed mode). The
 // reference mode computes the inputs with the paper's literal per-point plane fit and
 // nearest-untraversable search instead (tests and speed comparisons). Unknown (NaN) or off-map
-// cells are collisions.
+// cells are collisions; each terrain term reads the unknown cells around a state as its
+// settings' unknown_cells says (cost_params.hpp).
 
 #include <array>
 #include <cstdint>
@@ -105,8 +106,11 @@ class TerrainCostModel {
   void referenceRow(float x, float y, float* out) const;
 
  private:
-  TerrainInputs inputsAt(int ix, int iy, double x, double y, TerrainEvaluation mode) const;
-  TerrainState evaluate(const TerrainInputs& inputs, bool known) const;
+  /// The inputs from the analysis layers, or from the known-only ones (`known_only`).
+  TerrainInputs inputsAt(int ix, int iy, double x, double y, TerrainEvaluation mode,
+                         bool known_only) const;
+  /// Both readings of one state (equal when the model has no separate known-only layers).
+  TerrainState evaluate(int ix, int iy, double x, double y, TerrainEvaluation mode) const;
   /// Throws InputError when an active term needs an optional layer the analysis did not make.
   void requireOptionalLayer(unsigned need, const Eigen::MatrixXf& layer, const char* name,
                             const char* flag) const;
@@ -117,7 +121,10 @@ class TerrainCostModel {
   CostParams params_;
   std::vector<ActiveTerm> terms_;
   std::vector<const CostTermModel*> terrain_terms_;
+  std::vector<UnknownCells> unknown_cells_;  ///< per terrain term
   unsigned needs_ = kNeedsNothing;
+  /// True when some term reads the known-only layers and they differ from the analysis layers.
+  bool separate_known_only_ = false;
   std::vector<float> table_;
   int stride_ = 1;
   float origin_x_ = 0.0f, origin_y_ = 0.0f, inv_resolution_ = 1.0f;

@@ -10,7 +10,9 @@
 //  - on request (the cost terms that read them): the largest height difference between two
 //    8-connected neighbouring known cells inside the disk, and the largest height standard
 //    deviation (sqrt of the map's variance) over the disk's known cells.
-// Unknown cells (NaN): see TerrainAnalysisParams::unknown_is_traversable and each layer's comment.
+// Unknown cells (NaN): see TerrainAnalysisParams::unknown_is_traversable and each layer's comment;
+// on request the layers a cost term reads are also computed as they read with unknown cells
+// traversable (TerrainLayers::known_only), so each term can choose (costs.<term>.unknown_cells).
 
 #include <cstdint>
 
@@ -34,6 +36,10 @@ struct TerrainAnalysisParams {
   bool neighbour_step_layer = false;
   /// Also compute max_height_std_m (off by default, set like neighbour_step_layer).
   bool height_std_layer = false;
+  /// Also compute TerrainLayers::known_only (off by default; set like neighbour_step_layer when
+  /// an active cost term reads unknown cells as anything but untraversable). Nothing is
+  /// computed with unknown_is_traversable: the main layers are then the known-only ones.
+  bool known_only_layers = false;
 
   void validate(const char* source = "terrain analysis") const;
   /// Delta in whole cells for a given resolution (at least 1).
@@ -62,6 +68,16 @@ struct TerrainLayers {
   /// Largest sqrt(variance) over the disk's known cells; NaN if none known. Empty (0 x 0)
   /// unless params.height_std_layer.
   Eigen::MatrixXf max_height_std_m;
+  /// The layers as they read with unknown cells traversable: the plane fit over the disk's
+  /// known cells, the mask with every undecided cell (S is NaN) free, and the distance to the
+  /// cells known to be untraversable. Empty unless params.known_only_layers and not
+  /// params.unknown_is_traversable.
+  struct KnownOnly {
+    Eigen::MatrixXf slope_rad, roughness_m;
+    MaskLayer traversable;
+    Eigen::MatrixXf distance_to_untraversable_m;
+    bool empty() const { return traversable.size() == 0; }
+  } known_only;
 };
 
 /// Full analysis of a map (plane fit, Sock traversability, distance transform, step height, and
