@@ -11,7 +11,8 @@
 # crawled the route at 0.15 m/s (182 s against the paper's 119 s; on the ground truth it drives
 # 0.34-0.37 m/s). With unknown_cells: collision (unseen cells in the footprint are a collision,
 # but no band) it completed 10 of 12 trial runs (seeds 0-2, 4-12), in 28.5 m and 150 s on
-# average: the paper's 119 s lies between. The paper does not say how its cost read unseen cells.
+# average (the paper's 119 s lies between), and still drove over the pit in 7 of them. The paper
+# does not say how its cost read unseen cells.
 name: table2_st
 description: "MPPI-ST of the paper's Table 2 (300 x 30 samples)"
 robot_overrides: {max_slope_rad: 0.62}
