@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "terranav/core/error.hpp"
 #include "terranav/costs/terrain_cost_model.hpp"
@@ -30,10 +31,32 @@ TerrainPlanningContext::TerrainPlanningContext(ElevationMap elevation, const Ter
                    "unseen", "must match the map's size",
                    toText(unseen.rows()) + " x " + toText(unseen.cols()));
   const float extra = static_cast<float>(unseen_cost_per_m);
+  MaskLayer known(unseen.rows(), unseen.cols());  // 0 = known, the cells distances run to
+  for (Eigen::Index i = 0; i < known.size(); ++i) known.data()[i] = unseen.data()[i] ? 1 : 0;
+  const Eigen::MatrixXf to_known = distanceToBlocked(known, map().resolution());
+  guessed_ = (to_known.array() > static_cast<float>(model_.robot().footprint_radius_m))
+                 .cast<std::uint8_t>();
+  const float flat = static_cast<float>(TerrainCostModel::minCostPerMetre());
   for (CostGrid* grid : {&search_grid_, &eval_grid_})
     for (int iy = 0; iy < map().sizeY(); ++iy)
-      for (int ix = 0; ix < map().sizeX(); ++ix)
-        if (unseen(ix, iy)) grid->cost_per_m(ix, iy) += extra;
+      for (int ix = 0; ix < map().sizeX(); ++ix) {
+        if (!unseen(ix, iy)) continue;
+        if (guessed_(ix, iy)) {
+          grid->free(ix, iy) = 1;
+          grid->cost_per_m(ix, iy) = flat;
+        }
+        grid->cost_per_m(ix, iy) += extra;
+      }
+}
+
+bool TerrainPlanningContext::onGuessedGround(const Eigen::Vector2d& p) const {
+  if (guessed_.size() == 0) return false;
+  const std::optional<CellIndex> cell = map().geometry().cellAt(p);
+  return cell && guessed_(cell->ix, cell->iy);
+}
+
+bool TerrainPlanningContext::isValid(const Pose2& pose) const {
+  return onGuessedGround(pose.position()) || validity().isValid(pose);
 }
 
 TerrainPlanningContext::~TerrainPlanningContext() = default;
@@ -48,7 +71,7 @@ PathMetrics TerrainPlanningContext::evaluate(const Path& path) const {
   m.valid = std::isfinite(m.cost);
   const double step = 0.25 * map().resolution();
   const auto sample = [&](const Pose2& q) {
-    const PoseFault f = validity().check(q);
+    const PoseFault f = onGuessedGround(q.position()) ? PoseFault::kNone : validity().check(q);
     if (f != PoseFault::kNone && m.first_fault == PoseFault::kNone) m.first_fault = f;
     m.min_clearance_m = std::min(m.min_clearance_m, validity().clearance(q.position()));
     const double s = validity().slope(q.position());

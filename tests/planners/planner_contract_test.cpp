@@ -258,6 +258,40 @@ TEST(UnseenCells, CostExtraPerMetreSoTheKnownWayRoundWins) {
                InputError);
 }
 
+// Two surfaces continued into the unknown meet in a step nobody has seen: 0 m from the left,
+// 0.3 m from the right, across a 2 m unseen band. Seen, the step blocks every way across; unseen,
+// the cells whose footprint holds no known cell are free flat ground at the extra cost.
+TEST(UnseenCells, AGuessedStepFarFromTheKnownCellsDoesNotBlock) {
+  GridGeometry g;
+  g.resolution = 0.05;
+  g.size_x = 80;
+  g.size_y = 80;
+  Eigen::MatrixXf z = Eigen::MatrixXf::Zero(80, 80);
+  z.bottomRows(40).setConstant(0.3f);  // ix >= 40: x >= 2 m
+  MaskLayer unseen = MaskLayer::Zero(80, 80);
+  unseen.middleRows(20, 40).setOnes();  // x in [1, 3)
+  PlanRequest r;
+  r.planner = "thetastar";
+  r.start = {0.5, 2.0, 0.0};
+  r.goal = {3.5, 2.0, 0.0};
+  const TerrainPlanningContext seen(ElevationMap(g, z), TerrainSetup{}, MaskLayer::Zero(80, 80),
+                                    2.0);
+  EXPECT_EQ(planPath(seen, r).status, PlanStatus::kNoPath);
+  const TerrainPlanningContext guessed(ElevationMap(g, z), TerrainSetup{}, unseen, 2.0);
+  EXPECT_EQ(planPath(guessed, r).status, PlanStatus::kSolved);
+  const CostGrid& grid = guessed.searchGrid();
+  EXPECT_EQ(grid.free(40, 40), 1);                 // on the guessed step
+  EXPECT_FLOAT_EQ(grid.cost_per_m(40, 40), 3.0f);  // flat ground 1 plus the extra 2
+  EXPECT_EQ(seen.searchGrid().free(40, 40), 0);
+  // The same for the sampling planners' pose check and the dense re-check.
+  EXPECT_TRUE(guessed.isValid({2.0, 2.0, 0.0}));
+  EXPECT_FALSE(seen.isValid({2.0, 2.0, 0.0}));
+  EXPECT_TRUE(guessed.evaluate({r.start, {2.0, 2.0, 0.0}, r.goal}).valid);
+  // Within the footprint radius of the known cells the continued surfaces decide: flat there.
+  EXPECT_EQ(grid.free(22, 40), 1);
+  EXPECT_FLOAT_EQ(grid.cost_per_m(22, 40), seen.searchGrid().cost_per_m(22, 40) + 2.0f);
+}
+
 INSTANTIATE_TEST_SUITE_P(AllRegistered, PlannerContract, ::testing::ValuesIn(plannerNames()),
                          [](const ::testing::TestParamInfo<std::string>& param_info) {
                            return param_info.param;

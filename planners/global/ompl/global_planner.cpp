@@ -19,12 +19,12 @@ namespace terranav {
 namespace {
 
 // The valid heading closest to `preferred` among 32 evenly spaced ones (preferred first).
-std::optional<double> validHeading(const PoseValidity& validity, const Eigen::Vector2d& p,
+std::optional<double> validHeading(const TerrainPlanningContext& context, const Eigen::Vector2d& p,
                                    double preferred) {
   for (int k = 0; k <= 16; ++k)
     for (int sign : {1, -1}) {
       const double yaw = wrapAngle(preferred + sign * k * M_PI / 16);
-      if (validity.isValid({p.x(), p.y(), yaw})) return yaw;
+      if (context.isValid({p.x(), p.y(), yaw})) return yaw;
       if (k == 0 || k == 16) break;
     }
   return std::nullopt;
@@ -32,11 +32,10 @@ std::optional<double> validHeading(const PoseValidity& validity, const Eigen::Ve
 
 // The pose to plan from or to: the requested one when its yaw was given (if valid), else the
 // requested position at the valid heading closest to `heading`; nullopt when there is none.
-std::optional<Pose2> usablePose(const PoseValidity& validity, const Pose2& requested,
+std::optional<Pose2> usablePose(const TerrainPlanningContext& context, const Pose2& requested,
                                 bool yaw_given, double heading) {
-  if (yaw_given)
-    return validity.isValid(requested) ? std::optional<Pose2>(requested) : std::nullopt;
-  const auto yaw = validHeading(validity, requested.position(), heading);
+  if (yaw_given) return context.isValid(requested) ? std::optional<Pose2>(requested) : std::nullopt;
+  const auto yaw = validHeading(context, requested.position(), heading);
   if (!yaw) return std::nullopt;
   Pose2 pose = requested;
   pose.yaw = *yaw;
@@ -88,7 +87,6 @@ PlanResult planPath(const TerrainPlanningContext& context, const PlanRequest& re
   PlanResult result;
   result.planner = request.planner;
   const ObjectiveKind objective = parseObjective(request.objective, "plan request");
-  const PoseValidity& validity = context.validity();
   const Eigen::Vector2d d = request.goal.position() - request.start.position();
   const double heading = d.squaredNorm() > 0 ? std::atan2(d.y(), d.x()) : 0.0;
 
@@ -101,14 +99,14 @@ PlanResult planPath(const TerrainPlanningContext& context, const PlanRequest& re
   const auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
-  const auto start_pose = usablePose(validity, request.start, request.start_yaw_given, heading);
+  const auto start_pose = usablePose(context, request.start, request.start_yaw_given, heading);
   if (!start_pose) {
     result.status = PlanStatus::kInvalidStart;
     result.time_s = elapsed();
     return result;
   }
   result.start = *start_pose;
-  const auto goal_pose = usablePose(validity, request.goal, request.goal_yaw_given, heading);
+  const auto goal_pose = usablePose(context, request.goal, request.goal_yaw_given, heading);
   if (!goal_pose) {
     result.status = PlanStatus::kInvalidGoal;
     result.time_s = elapsed();

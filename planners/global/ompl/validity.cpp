@@ -16,7 +16,7 @@ TerrainValidityChecker::TerrainValidityChecker(const ob::SpaceInformationPtr& si
 }
 
 bool TerrainValidityChecker::isValid(const ob::State* state) const {
-  return context_.validity().isValid(toPose(state));
+  return context_.isValid(toPose(state));
 }
 
 double TerrainValidityChecker::clearance(const ob::State* state) const {
@@ -36,13 +36,13 @@ bool TerrainMotionValidator::checkMotion(const ob::State* s1, const ob::State* s
                                          std::pair<ob::State*, double>& last_valid) const {
   const Eigen::Vector2d a = planarPosition(s1), b = planarPosition(s2);
   const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step_m_)));
-  bool ok = traceSegment(context_.evalGrid(), a, b).free && context_.validity().isValid(toPose(s2));
+  bool ok = traceSegment(context_.evalGrid(), a, b).free && context_.isValid(toPose(s2));
   ob::State* tmp = si_->allocState();
   int last_ok = ok ? n : 0;
   // Heading-dependent checks (tip-over, chassis) at interpolated poses, half a cell apart.
   for (int k = 1; k < n; ++k) {
     si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(k) / n, tmp);
-    if (!context_.validity().isValid(toPose(tmp))) {
+    if (!context_.isValid(toPose(tmp))) {
       ok = false;
       last_ok = k - 1;
       break;

@@ -33,7 +33,10 @@ class TerrainPlanningContext {
   TerrainPlanningContext(ElevationMap map, const TerrainSetup& setup);
   /// The same on a partially known map: `map` is a filled copy (inpaintUnknown) and `unseen`
   /// marks the cells that were unknown; each costs `unseen_cost_per_m` more per metre, so a path
-  /// through unexplored ground must be that much shorter than one over known ground.
+  /// through unexplored ground must be that much shorter than one over known ground. Where the
+  /// footprint would cover unseen cells only, the filled heights are a guess (two surfaces
+  /// continued into the unknown meet in a step nothing has seen): such ground is free and flat,
+  /// in the grids and for isValid().
   TerrainPlanningContext(ElevationMap map, const TerrainSetup& setup, const MaskLayer& unseen,
                          double unseen_cost_per_m);
   ~TerrainPlanningContext();
@@ -48,15 +51,19 @@ class TerrainPlanningContext {
   const TerrainCostModel& costModel() const { return model_.costModel(); }
   const CostGrid& searchGrid() const { return search_grid_; }
   const CostGrid& evalGrid() const { return eval_grid_; }
+  /// validity().isValid(pose), except on guessed ground (see the constructor): valid there.
+  bool isValid(const Pose2& pose) const;
 
   /// Dense re-check and metrics: every segment traced exactly on evalGrid, and poses every
   /// quarter cell (yaw interpolated along the shortest arc, as OMPL's SE2 does) checked with
-  /// the validity predicate.
+  /// the validity predicate (none on guessed ground).
   PathMetrics evaluate(const Path& path) const;
 
  private:
   TerrainModel model_;
   CostGrid search_grid_, eval_grid_;
+  MaskLayer guessed_;  ///< 1 = guessed ground; empty when the map is fully known
+  bool onGuessedGround(const Eigen::Vector2d& p) const;
 };
 
 /// Poses along a polyline with each vertex's yaw pointing along its outgoing segment (the last
