@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <memory>
 #include <optional>
 
@@ -149,33 +148,6 @@ bool clearBehind(const TerrainPlanningContext& terrain, const ElevationMap& live
   return true;
 }
 
-std::optional<double> escapeHeading(const TerrainPlanningContext& terrain, const ElevationMap& live,
-                                    const Pose2& pose, double distance_m) {
-  const GridGeometry& g = terrain.map().geometry();
-  const double step = 0.25 * g.resolution;
-  const int n = std::max(1, static_cast<int>(std::ceil(distance_m / step)));
-  const double start = terrain.validity().clearance(pose.position());
-  std::optional<double> best;
-  double best_clearance = start + step;  // an escape must gain something
-  for (int k = 0; k < 16; ++k) {
-    const double yaw = wrapAngle(pose.yaw + k * M_PI / 8);
-    double last = start;
-    bool ok = true;
-    for (int i = 1; i <= n && ok; ++i) {
-      const double along = distance_m * i / n;
-      const Eigen::Vector2d q(pose.x + along * std::cos(yaw), pose.y + along * std::sin(yaw));
-      const auto cell = g.cellAt(q);
-      const double c = cell && live.isKnown(cell->ix, cell->iy)
-                           ? terrain.validity().clearance(q)
-                           : -std::numeric_limits<double>::infinity();
-      ok = c >= last;
-      last = c;
-    }
-    if (ok && last > best_clearance) best = yaw, best_clearance = last;
-  }
-  return best;
-}
-
 namespace {
 
 // The robot's true base: Bullet's chassis attitude over the truth's support plane, or the
@@ -210,9 +182,6 @@ class Loop {
   std::optional<NavigationStatus> controlStep();
   Twist command(const Pose2& pose);
   Twist backUp();
-  Twist escape(const Pose2& pose);
-  /// Half the robot's top turn rate.
-  double escapeTurnRate() const { return 0.5 * world_.robot->driveLimits().w_max_radps; }
   /// The plant's true base pose on the ground truth.
   Eigen::Isometry3d robotBase() const {
     return trueBase(*plant_, *world_.truth, world_.robot->footprint_radius_m);
@@ -232,9 +201,6 @@ class Loop {
   int waypoint_ = 0;
   int blocked_run_ = 0;
   int backup_steps_left_ = 0;
-  std::optional<double> escape_yaw_;  ///< set while turning towards an escape
-  int escape_turn_steps_left_ = 0;    ///< the most turning steps it may take
-  int escape_steps_left_ = 0;         ///< then driving along it
   bool replan_now_ = true;
 };
 
@@ -361,23 +327,13 @@ Twist Loop::command(const Pose2& pose) {
   blocked_run_ = c.blocked ? blocked_run_ + 1 : 0;
   result_.blocked_steps += c.blocked ? 1 : 0;
   if (blocked_run_ >= options_.recovery_after_blocked_steps &&
-      result_.recoveries < options_.max_recoveries) {
-    const TerrainPlanningContext& terrain = liveTerrain(live_->current());
-    const int steps = static_cast<int>(std::ceil(
+      result_.recoveries < options_.max_recoveries &&
+      clearBehind(liveTerrain(live_->current()), live_->current(), pose,
+                  options_.backup_distance_m)) {
+    ++result_.recoveries;
+    blocked_run_ = 0;
+    backup_steps_left_ = static_cast<int>(std::ceil(
         options_.backup_distance_m / (options_.backup_speed_mps * options_.control_dt_s)));
-    if (clearBehind(terrain, live_->current(), pose, options_.backup_distance_m)) {
-      backup_steps_left_ = steps;
-    } else {
-      escape_yaw_ = escapeHeading(terrain, live_->current(), pose, options_.backup_distance_m);
-      escape_steps_left_ = steps;
-      // A half turn at the escape's turn rate, with some slack for a plant that lags.
-      escape_turn_steps_left_ =
-          static_cast<int>(std::ceil(M_PI / (escapeTurnRate() * options_.control_dt_s))) + 10;
-    }
-    if (backup_steps_left_ > 0 || escape_yaw_) {
-      ++result_.recoveries;
-      blocked_run_ = 0;
-    }
   }
   return c.twist;
 }
@@ -387,25 +343,13 @@ Twist Loop::backUp() {
   return {-options_.backup_speed_mps, 0.0};
 }
 
-Twist Loop::escape(const Pose2& pose) {
-  // Turn in place until within 0.1 rad of the escape heading, then drive along it.
-  const double error = wrapAngle(*escape_yaw_ - pose.yaw);
-  if (std::abs(error) > 0.1) {
-    if (--escape_turn_steps_left_ <= 0) escape_yaw_.reset();
-    const double w = escapeTurnRate();
-    return {0.0, std::clamp(error / options_.control_dt_s, -w, w)};
-  }
-  if (--escape_steps_left_ <= 0) escape_yaw_.reset();
-  return {options_.backup_speed_mps, 0.0};
-}
-
 // One control period; a status when the run ends.
 std::optional<NavigationStatus> Loop::controlStep() {
   const Pose2 pose = live_->estimatedPose();
   if (options_.planner == "route") {
     global_path_.front() = pose;  // the line always starts at the robot
   }
-  plant_->step(backup_steps_left_ > 0 ? backUp() : escape_yaw_ ? escape(pose) : command(pose));
+  plant_->step(backup_steps_left_ > 0 ? backUp() : command(pose));
   live_->move(robotBase());
   if (plant_->failed()) return NavigationStatus::kTipped;
   if (blocked_run_ >= options_.blocked_steps_to_abort) return NavigationStatus::kBlocked;

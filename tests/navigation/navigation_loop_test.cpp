@@ -4,7 +4,6 @@
 // goals are rejected by name.
 
 #include <cmath>
-#include <functional>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -185,23 +184,16 @@ TEST(NavigationLoop, InpaintingContinuesSlopesWithinTheKnownHeights) {
   for (int ix = 3; ix < 6; ++ix) EXPECT_FLOAT_EQ(filled.at(ix, 0), 2.0f) << ix;  // clamped
 }
 
-// 2 x 2 m of flat ground at 5 cm cells, 0.3 m lower where `dropped` holds at a cell centre.
-ElevationMap groundWithDrop(const std::function<bool(const Eigen::Vector2d&)>& dropped) {
+TEST(NavigationLoop, TheRecoveryBacksUpOnlyOverSeenValidGround) {
+  // Flat ground with a 0.3 m drop for x < 0.7 behind a robot facing +x. Backing up must not
+  // bring its footprint over the edge, nor onto ground the live map has not seen.
   GridGeometry g;
   g.resolution = 0.05;
   g.size_x = g.size_y = 40;
   ElevationMap map(g, Eigen::MatrixXf::Zero(g.size_x, g.size_y));
   for (int iy = 0; iy < g.size_y; ++iy)
     for (int ix = 0; ix < g.size_x; ++ix)
-      if (dropped(g.cellCenter({ix, iy}))) map.at(ix, iy) = -0.3f;
-  return map;
-}
-
-TEST(NavigationLoop, TheRecoveryBacksUpOnlyOverSeenValidGround) {
-  // Flat ground with a 0.3 m drop for x < 0.7 behind a robot facing +x. Backing up must not
-  // bring its footprint over the edge, nor onto ground the live map has not seen.
-  const ElevationMap map = groundWithDrop([](const Eigen::Vector2d& c) { return c.x() < 0.7; });
-  const GridGeometry& g = map.geometry();
+      if (g.cellCenter({ix, iy}).x() < 0.7) map.at(ix, iy) = -0.3f;
   const TerrainSetup setup = setupOf("terranav_sr", RobotParams{}).terrain;
   const double r = setup.robot.footprint_radius_m;
   MaskLayer unseen = MaskLayer::Zero(g.size_x, g.size_y);
@@ -221,30 +213,6 @@ TEST(NavigationLoop, TheRecoveryBacksUpOnlyOverSeenValidGround) {
       }
   const TerrainPlanningContext partly_seen(map, setup, unseen, 2.0);
   EXPECT_FALSE(clearBehind(partly_seen, live, {1.5, 1.0, 0.0}, 0.15));
-}
-
-TEST(NavigationLoop, TheRecoveryEscapesFromAnEdgeWhereBackingUpIsRefused) {
-  // Flat ground with a 0.3 m drop for y > 1.0, the robot 0.05 m from it, facing along it (+x):
-  // backing up keeps it at the edge, so the recovery may not; the escape leads away from it.
-  const ElevationMap map = groundWithDrop([](const Eigen::Vector2d& c) { return c.y() > 1.0; });
-  const GridGeometry& g = map.geometry();
-  const TerrainSetup setup = setupOf("terranav_sr", RobotParams{}).terrain;
-  const TerrainPlanningContext terrain(map, setup, MaskLayer::Zero(g.size_x, g.size_y), 2.0);
-  const Pose2 at_edge{1.0, 0.95, 0.0};
-  EXPECT_FALSE(clearBehind(terrain, map, at_edge, 0.15));
-  const std::optional<double> yaw = escapeHeading(terrain, map, at_edge, 0.15);
-  ASSERT_TRUE(yaw.has_value());
-  EXPECT_NEAR(*yaw, -M_PI / 2, 1e-9);  // straight away from the edge
-  // Not onto ground the live map has not seen, whatever the filled map guesses there.
-  ElevationMap live = map;
-  for (int iy = 0; iy < g.size_y; ++iy)
-    for (int ix = 0; ix < g.size_x; ++ix)
-      if (g.cellCenter({ix, iy}).y() < 0.9) live.at(ix, iy) = std::nanf("");
-  EXPECT_FALSE(escapeHeading(terrain, live, at_edge, 0.15).has_value());
-  // Nowhere to gain: far from the edge on open ground, the clearance cannot grow.
-  ElevationMap flat(g, Eigen::MatrixXf::Zero(g.size_x, g.size_y));
-  const TerrainPlanningContext open(flat, setup, MaskLayer::Zero(g.size_x, g.size_y), 2.0);
-  EXPECT_FALSE(escapeHeading(open, flat, {1.0, 1.0, 0.0}, 0.15).has_value());
 }
 
 TEST(NavigationLoop, RejectsBadOptionsAndGoalsByName) {

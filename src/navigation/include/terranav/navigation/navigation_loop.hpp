@@ -19,7 +19,6 @@
 
 #include <cstdint>
 #include <functional>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -79,7 +78,6 @@ struct NavigationOptions {
   /// Recovery (as Nav2's BackUp behaviour): after this many consecutive blocked steps the robot
   /// backs up straight by backup_distance_m at backup_speed_mps, then the controller tries again;
   /// at most max_recoveries times per run, 0 disables it, and only where clearBehind allows.
-  /// Where it does not, the robot turns towards escapeHeading and drives that far instead.
   int recovery_after_blocked_steps = 5;
   double backup_distance_m = 0.15;
   double backup_speed_mps = 0.1;
@@ -176,13 +174,5 @@ ElevationMap inpaintUnknown(const ElevationMap& map);
 /// its costmap, so it does not reverse off a drop it cannot see behind it.
 bool clearBehind(const TerrainPlanningContext& terrain, const ElevationMap& live, const Pose2& pose,
                  double distance_m);
-
-/// Where a robot that may not back up (its pose already too close to an edge, backing up closer
-/// still) can escape: of 16 headings, the one along which, over distance_m, every pose lies on
-/// a cell the live map knows and the clearance to untraversable cells on `terrain` never
-/// shrinks and ends largest (at least a quarter cell more than at the start); nullopt if none.
-/// The loop's recovery turns in place to it (the footprint is a disk) and drives there.
-std::optional<double> escapeHeading(const TerrainPlanningContext& terrain, const ElevationMap& live,
-                                    const Pose2& pose, double distance_m);
 
 }  // namespace terranav
