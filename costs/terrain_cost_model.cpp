@@ -16,6 +16,14 @@ namespace {
 
 constexpr float kNaNf = std::numeric_limits<float>::quiet_NaN();
 
+// The TerrainNeed bits of one active term: its inputs, and the known-only layers when it does
+// not read unknown cells as untraversable.
+unsigned termNeeds(const TermSettings& t, const CostTermModel& model) {
+  if (!model.isTerrain()) return kNeedsNothing;
+  return model.needs() |
+         (t.unknown_cells != UnknownCells::kUntraversable ? kNeedsKnownOnly : kNeedsNothing);
+}
+
 }  // namespace
 
 TermContext termContext(const CostParams& p) {
@@ -28,9 +36,7 @@ unsigned terrainNeeds(const CostParams& params) {
   unsigned needs = kNeedsNothing;
   for (const TermSettings& t : params.terms)
     if (params.isActive(t)) {
-      const std::unique_ptr<CostTermModel> model = t.spec->make(t, context);
-      if (model->isTerrain()) needs |= model->needs();
-      if (t.unknown_cells != UnknownCells::kUntraversable) needs |= kNeedsKnownOnly;
+      needs |= termNeeds(t, *t.spec->make(t, context));
     }
   return needs;
 }
@@ -61,8 +67,7 @@ TerrainCostModel::TerrainCostModel(const ElevationMap& map, const TerrainLayers&
       a.model->slot = static_cast<int>(terrain_terms_.size());
       terrain_terms_.push_back(a.model.get());
       unknown_cells_.push_back(t.unknown_cells);
-      needs_ |= a.model->needs();
-      if (t.unknown_cells != UnknownCells::kUntraversable) needs_ |= kNeedsKnownOnly;
+      needs_ |= termNeeds(t, *a.model);
     }
     terms_.push_back(std::move(a));
   }

@@ -31,9 +31,8 @@ TerrainPlanningContext::TerrainPlanningContext(ElevationMap elevation, const Ter
                    "unseen", "must match the map's size",
                    toText(unseen.rows()) + " x " + toText(unseen.cols()));
   const float extra = static_cast<float>(unseen_cost_per_m);
-  MaskLayer known(unseen.rows(), unseen.cols());  // 0 = known, the cells distances run to
-  for (Eigen::Index i = 0; i < known.size(); ++i) known.data()[i] = unseen.data()[i] ? 1 : 0;
-  const Eigen::MatrixXf to_known = distanceToBlocked(known, map().resolution());
+  // The known cells are the unseen mask's zeros, which the distance transform runs to.
+  const Eigen::MatrixXf to_known = distanceToBlocked(unseen, map().resolution());
   guessed_ = (to_known.array() > static_cast<float>(model_.robot().footprint_radius_m))
                  .cast<std::uint8_t>();
   const float flat = static_cast<float>(TerrainCostModel::minCostPerMetre());
