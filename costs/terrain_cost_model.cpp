@@ -193,6 +193,25 @@ TerrainState TerrainCostModel::evaluate(int ix, int iy, double x, double y,
   return s;
 }
 
+float TerrainCostModel::clearanceAt(double x, double y) const {
+  const std::optional<CellIndex> cell = map_.geometry().cellAt({x, y});
+  if (!cell) return 0.0f;
+  const float strict = layers_.distance_to_untraversable_m(cell->ix, cell->iy);
+  const float known = separate_known_only_
+                          ? layers_.known_only.distance_to_untraversable_m(cell->ix, cell->iy)
+                          : strict;
+  float clearance = INFINITY;
+  bool read = false;
+  for (std::size_t j = 0; j < terrain_terms_.size(); ++j) {
+    if (!(terrain_terms_[j]->needs() & kNeedsClearance)) continue;
+    read = true;
+    const UnknownCells u = unknown_cells_[j];
+    if (u != UnknownCells::kTraversable) clearance = std::min(clearance, strict);
+    if (u != UnknownCells::kUntraversable) clearance = std::min(clearance, known);
+  }
+  return read ? clearance : strict;
+}
+
 TerrainState TerrainCostModel::stateAt(double x, double y) const {
   return stateAt(x, y, params_.evaluation);
 }

@@ -49,6 +49,7 @@ double TrajectoryCostBreakdown::term(const std::string& name) const {
 void CostScratch::resize(int samples, int terms, int stride, int max_segments) {
   accumulators.resize(samples, std::max(1, terms));
   collision.resize(samples);
+  escaping.resize(samples);
   rows.resize(static_cast<std::size_t>(samples));
   reference_rows.resize(static_cast<std::size_t>(samples) * static_cast<std::size_t>(stride));
   for (Eigen::ArrayXf* a : {&segment_ax, &segment_ay, &segment_dx, &segment_dy, &segment_inv_len2})
@@ -61,17 +62,35 @@ CostScratch TrajectoryCost::makeScratch(int samples) const {
   return sc;
 }
 
+bool TrajectoryCost::isCollisionState(double x, double y) const {
+  const int flag = terrain_.stride() - 1;
+  const float fx = static_cast<float>(x), fy = static_cast<float>(y);
+  if (params().evaluation == TerrainEvaluation::kReference) {
+    std::vector<float> row(static_cast<std::size_t>(terrain_.stride()));
+    terrain_.referenceRow(fx, fy, row.data());
+    return row[static_cast<std::size_t>(flag)] > 0.0f;
+  }
+  return terrain_.row(terrain_.cellIndex(fx, fy))[flag] > 0.0f;
+}
+
 void TrajectoryCost::accumulate(const RolloutBatch& batch, const CostContext& context,
                                 CostScratch& sc, std::vector<int>* first_collision) const {
   const int samples = batch.samples();
   const int terms = static_cast<int>(terrain_.terms().size());
   const bool reference_mode = params().evaluation == TerrainEvaluation::kReference;
-  if (sc.collision.size() != samples || sc.accumulators.cols() != std::max(1, terms) ||
+  if (sc.collision.size() != samples || sc.escaping.size() != samples ||
+      sc.accumulators.cols() != std::max(1, terms) ||
       sc.reference_rows.size() != static_cast<std::size_t>(samples * terrain_.stride()))
     sc.resize(samples, terms, terrain_.stride());
   const ReferenceSegments segments = fillSegments(*context.reference, sc);
   sc.accumulators.setZero();
   sc.collision.setZero();
+  const bool escape = context.escape_m > 0.0;
+  sc.escaping.setConstant(escape ? 1.0f : 0.0f);
+  const float escape_x = static_cast<float>(context.escape_from.x);
+  const float escape_y = static_cast<float>(context.escape_from.y);
+  const float escape2 = static_cast<float>(context.escape_m * context.escape_m);
+  const float escape_clearance = escape ? terrain_.clearanceAt(escape_x, escape_y) : 0.0f;
   StepView step;
   step.samples = samples;
   step.dt = static_cast<float>(context.dt);
@@ -96,8 +115,16 @@ void TrajectoryCost::accumulate(const RolloutBatch& batch, const CostContext& co
       terrain_.rowsAt(step.x, step.y, samples, rows);
     }
     float* collision = sc.collision.data();
+    float* escaping = sc.escaping.data();
     for (int k = 0; k < samples; ++k) {
       const float hit = rows[k][flag];
+      if (escaping[k] > 0.0f) {
+        const float ex = step.x[k] - escape_x, ey = step.y[k] - escape_y;
+        if (hit > 0.0f && ex * ex + ey * ey <= escape2 &&
+            terrain_.clearanceAt(step.x[k], step.y[k]) >= escape_clearance)
+          continue;
+        escaping[k] = 0.0f;
+      }
       if (first_collision && hit > 0.0f && collision[k] == 0.0f) (*first_collision)[k] = t;
       collision[k] = std::max(collision[k], hit);
     }

@@ -34,6 +34,7 @@ const ParamTable<MppiParams>& mppiTable() {
           .flag("predefined_cold_start", &MppiParams::predefined_cold_start)
           .flag("predefined_every_step", &MppiParams::predefined_every_step)
           .flag("include_mean_sample", &MppiParams::include_mean_sample)
+          .number("escape_distance", &MppiParams::escape_distance, ParamRange::kNonNegative)
           .integer("threads", &MppiParams::threads, 1)
           .integer("seed", &MppiParams::seed, 0)
           .check([](const MppiParams& p, const std::string& source) {
@@ -150,9 +151,17 @@ MppiCommand MppiController::computeCommand(const Pose2& pose, const Twist& curre
   context.reference = &reference;
   context.goal = goal;
   context.dt = params_.model_dt;
+  MppiCommand out;
+  // No escape from a state on an untraversable cell: there a wheel may already hang over an
+  // edge, and stopping is the safer failure.
+  if (params_.escape_distance > 0.0 && cost_->isCollisionState(pose.x, pose.y) &&
+      cost_->terrain().clearanceAt(pose.x, pose.y) > 0.0f) {
+    context.escape_m = params_.escape_distance;
+    context.escape_from = pose;
+    out.escaping = true;
+  }
   const int steps = params_.time_steps;
   const float inv_temperature = static_cast<float>(1.0 / params_.temperature);
-  MppiCommand out;
   for (int it = 0; it < params_.iteration_count; ++it) {
     const bool cold = cold_ && it == 0;
     const bool first = it == 0;

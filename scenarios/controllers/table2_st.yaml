@@ -27,6 +27,7 @@ mppi:
   warm_start: true
   predefined_cold_start: true   # predefined_trajectories_on_cold_start
   include_mean_sample: false
+  escape_distance: 0.2     # the closed loop: leave a collision state within one footprint radius
   threads: 1
 costs:
   method: slope_traversability  # obstacle_avoidance_method

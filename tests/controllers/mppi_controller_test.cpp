@@ -1,7 +1,9 @@
-// MPPI controller: reaches a goal on flat ground, stops when every sample collides, is
-// deterministic for a seed, and rejects invalid parameters.
+// MPPI controller: reaches a goal on flat ground, stops when every sample collides, leaves a
+// collision state beside a wall when told to escape, is deterministic for a seed, and rejects
+// invalid parameters.
 
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -32,6 +34,36 @@ struct FlatWorld {
         Eigen::MatrixXf::Constant(120, 80, std::numeric_limits<float>::infinity());
   }
 };
+
+/// FlatWorld with a wall: every cell from x = 3 m on is untraversable, and the clearance of a
+/// cell is its distance to the first wall cell.
+struct WallWorld : FlatWorld {
+  WallWorld() {
+    for (int ix = 0; ix < 120; ++ix) {
+      const bool wall = ix >= 60;
+      layers.traversable.row(ix).setConstant(wall ? 0 : 1);
+      layers.distance_to_untraversable_m.row(ix).setConstant(wall ? 0.0f : (60 - ix) * 0.05f);
+    }
+  }
+};
+
+CostParams slopeTraversability() {
+  CostParams p;
+  p.method = TerrainMethod::kSlopeTraversability;
+  return p;
+}
+
+/// Whether the trajectory through `xs`, `ys` from (x0, y0) counts as a collision, escaping
+/// `escape_m` from the start.
+bool collides(const TrajectoryCost& cost, double x0, double y0, const std::vector<double>& xs,
+              const std::vector<double>& ys, double escape_m) {
+  std::vector<Pose2> states;
+  for (std::size_t i = 0; i < xs.size(); ++i) states.push_back({xs[i], ys[i], 0.0});
+  const std::vector<Twist> controls(states.size(), Twist{0.3, 0.0});
+  const Path reference{{x0, y0, 0.0}, {0.5, y0, 0.0}};
+  CostContext context{&reference, reference.back(), 0.1, escape_m, {x0, y0, 0.0}};
+  return cost.evaluate(states, controls, context).collision;
+}
 
 /// Drives the controller in closed loop with the shared unicycle; returns the poses.
 Path drive(MppiController& c, Pose2 pose, const Pose2& goal, int steps) {
@@ -105,6 +137,60 @@ TEST(MppiController, SameSeedGivesTheSameCommands) {
   EXPECT_EQ(q1.back().x, q2.back().x);
 }
 
+TEST(TrajectoryCostEscape, OnlyLeadingStatesNearTheStartAndNoCloserToTheWallAreForgiven) {
+  const WallWorld w;
+  const TerrainCostModel model(w.map, w.layers, slopeTraversability());
+  const TrajectoryCost cost(model);
+  // The start 0.2 m from the wall, inside the 0.3 m footprint radius: a collision state.
+  const double x0 = 2.8, y0 = 2.0;
+  ASSERT_TRUE(cost.isCollisionState(x0, y0));
+  ASSERT_GT(model.clearanceAt(x0, y0), 0.0f);
+  std::vector<double> away, toward, along, back, ys(10, y0), ys_along;
+  for (int i = 1; i <= 10; ++i) {
+    away.push_back(x0 - 0.05 * i);
+    toward.push_back(x0 + 0.015 * i);
+    along.push_back(x0);
+    ys_along.push_back(y0 + 0.1 * i);
+    back.push_back(i <= 5 ? x0 - 0.05 * i : x0 - 0.25 + 0.07 * (i - 5));
+  }
+  // Without the escape every trajectory from here collides.
+  EXPECT_TRUE(collides(cost, x0, y0, away, ys, 0.0));
+  // Leaving the wall: the leading states no closer to it are forgiven, then it is free.
+  EXPECT_FALSE(collides(cost, x0, y0, away, ys, 0.2));
+  // Closer to the wall, along it beyond the escape distance, or back into the band after a
+  // free state: collisions.
+  EXPECT_TRUE(collides(cost, x0, y0, toward, ys, 0.2));
+  EXPECT_TRUE(collides(cost, x0, y0, along, ys_along, 0.2));
+  EXPECT_TRUE(collides(cost, x0, y0, back, ys, 0.2));
+}
+
+TEST(MppiController, EscapesFromACollisionStateBesideAWallButNotFromAWallCell) {
+  const WallWorld w;
+  const TerrainCostModel model(w.map, w.layers, slopeTraversability());
+  const TrajectoryCost cost(model);
+  const Pose2 goal{0.5, 2.0, M_PI};
+  const auto step = [&](double escape_distance, const Pose2& pose) {
+    MppiParams params;
+    params.escape_distance = escape_distance;
+    MppiController c(cost, params);
+    return c.computeCommand(pose, Twist{}, Path{pose, goal}, goal);
+  };
+  // Facing away from the wall, 0.2 m from it.
+  const Pose2 beside{2.8, 2.0, M_PI};
+  const MppiCommand stopped = step(0.0, beside);
+  EXPECT_EQ(stopped.status, MppiStatus::kAllCollision);
+  EXPECT_FALSE(stopped.escaping);
+  const MppiCommand escaping = step(0.3, beside);
+  EXPECT_EQ(escaping.status, MppiStatus::kOk);
+  EXPECT_TRUE(escaping.escaping);
+  EXPECT_GT(escaping.collision_free, 0);
+  EXPECT_GT(escaping.twist.v, 0.0);
+  // On a wall cell a wheel may hang over the edge: no escape.
+  const MppiCommand on_wall = step(0.3, Pose2{3.1, 2.0, M_PI});
+  EXPECT_EQ(on_wall.status, MppiStatus::kAllCollision);
+  EXPECT_FALSE(on_wall.escaping);
+}
+
 TEST(MppiController, InvalidParametersGiveClearErrors) {
   const auto expectError = [](MppiParams p, const std::string& key) {
     try {
@@ -126,6 +212,9 @@ TEST(MppiController, InvalidParametersGiveClearErrors) {
   p = {};
   p.vx_std = std::nan("");
   expectError(p, "vx_std");
+  p = {};
+  p.escape_distance = -0.1;
+  expectError(p, "escape_distance");
   p = {};
   p.limits.v_max_mps = -1.0;
   expectError(p, "v_max_mps");

@@ -119,7 +119,7 @@ TEST(CostTerms, SumAndMaxAggregationOfSlope) {
     controls.push_back({0.5, 0.0});
   }
   const Path reference{{0.0, 1.0, 0.0}, {2.0, 1.0, 0.0}};
-  CostContext context{&reference, {0.325, 1.0, 0.0}, 0.1};
+  CostContext context{&reference, {0.325, 1.0, 0.0}, 0.1, 0.0, {}};
   for (Aggregation a : {Aggregation::kSum, Aggregation::kMax}) {
     CostParams p = srParams(a);
     p.term("slope").power = 2.0;

@@ -88,7 +88,7 @@ TEST(StepTerm, CriticalStepMakesACollision) {
     controls.push_back({0.5, 0.0});
   }
   const Path reference{states.front(), states.back()};
-  const CostContext context{&reference, states.back(), 0.1};
+  const CostContext context{&reference, states.back(), 0.1, 0.0, {}};
   const TrajectoryCostBreakdown hit =
       TrajectoryCost(below.costModel()).evaluate(states, controls, context);
   const TrajectoryCostBreakdown cost =

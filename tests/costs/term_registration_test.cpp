@@ -72,7 +72,7 @@ TEST(TermRegistration, ARegisteredTermWorksEndToEnd) {
 
   // Constant speeds 0.1, 0.2, ... per sample; the other active terms are the built-in ones.
   const Path reference{{0.5, 2.0, 0.0}, {3.5, 2.0, 0.0}};
-  const CostContext context{&reference, {3.0, 2.0, 0.0}, 0.1};
+  const CostContext context{&reference, {3.0, 2.0, 0.0}, 0.1, 0.0, {}};
   RolloutBatch batch;
   batch.resize(4, 10);
   for (int k = 0; k < 4; ++k)

@@ -77,6 +77,10 @@ class TerrainCostModel {
   TerrainState stateAt(double x, double y, TerrainEvaluation mode) const;
   /// Value of one terrain term at a point (0 if the term is not active).
   float termValue(const std::string& name, double x, double y) const;
+  /// Distance (m) from the cell of (x, y) to the nearest untraversable cell, in the reading of
+  /// the terms that test clearance (the lowest when they differ; the analysis layer when no
+  /// term does); 0 off the map. How deep a collision state lies, for an escape from it.
+  float clearanceAt(double x, double y) const;
   /// Weighted per-state terrain cost (planner use: treat collision as +inf).
   StateCost stateCost(double x, double y) const;
   /// Cost of a straight segment for planners: integral over its length of

@@ -20,6 +20,13 @@ struct CostContext {
   const Path* reference = nullptr;
   Pose2 goal;
   double dt = 0.1;  ///< step of the trajectory, s
+  /// Escape from a collision state the robot is already in (0: off). When positive, a
+  /// trajectory's leading collision states do not count while they lie within this distance
+  /// (m) of `escape_from` and no closer to an untraversable cell than it
+  /// (TerrainCostModel::clearanceAt); its first free state, or any other collision state, ends
+  /// the escape, and every later collision state counts.
+  double escape_m = 0.0;
+  Pose2 escape_from;
 };
 
 /// Every active term's value for one trajectory (after alpha * S^beta), plus the total.
@@ -37,6 +44,7 @@ struct TrajectoryCostBreakdown {
 struct CostScratch {
   Eigen::ArrayXXf accumulators;  ///< samples x active terms
   Eigen::ArrayXf collision;      ///< 1 where a sample met a collision state
+  Eigen::ArrayXf escaping;       ///< 1 while a sample is still escaping (CostContext::escape_m)
   std::vector<const float*> rows;
   std::vector<float> reference_rows;  ///< literal rows of the reference evaluation mode
   Eigen::ArrayXf segment_ax, segment_ay, segment_dx, segment_dy, segment_inv_len2;
@@ -53,6 +61,9 @@ class TrajectoryCost {
   const CostParams& params() const { return terrain_.params(); }
   /// A scratch sized for `samples` (allocates; call once per user).
   CostScratch makeScratch(int samples) const;
+  /// Whether a state at (x, y) is a collision, read as the rollouts read it (the table row, or
+  /// the literal row in the reference evaluation mode).
+  bool isCollisionState(double x, double y) const;
 
   /// Batch evaluation: total cost per sample into `total` (size = samples) and 1/0 collision
   /// flags into scratch.collision. No allocation when scratch is sized and the reference has at

@@ -43,6 +43,11 @@ struct MppiParams {
   bool predefined_every_step = false;
   /// Keep the current mean sequence (zero noise) as sample 0 of every iteration.
   bool include_mean_sample = false;
+  /// When the robot's own state is a collision (it drove next to an edge that the map has only
+  /// now seen), let samples leave it: their leading collision states within this distance (m)
+  /// of the robot do not count (CostContext::escape_m). 0: off, every sample collides and
+  /// the robot stops.
+  double escape_distance = 0.0;
   int threads = 1;  ///< sample blocks rolled out and scored in parallel (1 = single thread)
   std::uint64_t seed = 1;
 
@@ -69,6 +74,7 @@ struct MppiCommand {
   MppiStatus status = MppiStatus::kOk;
   double min_cost = 0.0;   ///< lowest sample cost of the last iteration
   int collision_free = 0;  ///< collision-free samples in the last iteration
+  bool escaping = false;   ///< the robot's state was a collision and samples could leave it
 };
 
 /// MPPI controller with preallocated batches; one instance per thread of use.
