@@ -184,7 +184,9 @@ void runNavigation(const NavigationRunOptions& o, std::ostream& out) {
       << r.path_length_m << " m, sim time " << r.sim_time_s << " s, wall time " << r.wall_time_s
       << " s (" << (r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0)
       << "x real time), control " << std::setprecision(3) << 1e3 * control_mean
-      << " ms/step, replans " << r.replans << ", plan failures " << r.plan_failures << "\n";
+      << " ms/step, replans " << r.replans << ", plan failures " << r.plan_failures
+      << ", blocked steps " << r.blocked_steps << ", back-ups " << r.recoveries << ", escape steps "
+      << r.escape_steps << "\n";
   if (!o.frames_dir.empty()) out << "wrote " << frame << " frames to " << o.frames_dir << "\n";
 
   const std::string png = o.output.empty()

@@ -326,6 +326,7 @@ Twist Loop::command(const Pose2& pose) {
   result_.control_time_s.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
   blocked_run_ = c.blocked ? blocked_run_ + 1 : 0;
   result_.blocked_steps += c.blocked ? 1 : 0;
+  result_.escape_steps += c.escaping ? 1 : 0;
   if (blocked_run_ >= options_.recovery_after_blocked_steps &&
       result_.recoveries < options_.max_recoveries &&
       clearBehind(liveTerrain(live_->current()), live_->current(), pose,

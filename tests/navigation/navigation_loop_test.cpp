@@ -1,7 +1,7 @@
 // The closed loop on small maps: a wall beyond the camera's first view is driven round once the
 // map shows it, runs repeat for a seed, the route mode visits its waypoints in order, the
-// planner's inpainting fills unknown cells from their known neighbours, and bad options and
-// goals are rejected by name.
+// planner's inpainting fills unknown cells from their known neighbours, MPPI leaves a collision
+// state beside a wall when its preset says so, and bad options and goals are rejected by name.
 
 #include <cmath>
 #include <string>
@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "terranav/core/error.hpp"
+#include "terranav/costs/terrain_model.hpp"
 #include "terranav/navigation/navigation_loop.hpp"
 #include "terranav/planners/local/controller_preset.hpp"
 
@@ -91,6 +92,34 @@ TEST(NavigationLoop, GoesRoundAWallTheFirstMapDidNotShow) {
   EXPECT_FALSE(r.updates.empty());
   // The live map grew while the robot drove.
   EXPECT_GT(r.updates.back().known_share, r.updates.front().known_share);
+}
+
+TEST(NavigationLoop, MppiLocalControllerEscapesBesideAWallWhenItsPresetSaysSo) {
+  const ElevationMap truth = wallMap(true);
+  ControllerSetup setup = setupOf("table2_st", RobotParams{});
+  ASSERT_GT(setup.mppi.escape_distance, 0.0);
+  // West of the wall, facing away from it: the nearest pose whose state is a collision (the
+  // footprint reaches the wall's untraversable band) without standing on the band itself.
+  const TerrainModel model(truth, setup.terrain);
+  Pose2 beside{4.9, 2.0, M_PI};
+  while (beside.x > 3.0 && !(model.costModel().stateAt(beside.x, beside.y).collision &&
+                             model.costModel().clearanceAt(beside.x, beside.y) > 0.0f))
+    beside.x -= 0.05;
+  ASSERT_GT(beside.x, 3.0);
+  const Pose2 goal{1.0, 2.0, M_PI};
+  const auto command = [&](const ControllerSetup& s) {
+    const auto controller = makeMppiLocalController("MPPI-ST", s, 1);
+    controller->setMap(truth);
+    return controller->computeCommand(beside, Twist{}, Path{beside, goal}, goal);
+  };
+  const LocalCommand escaping = command(setup);
+  EXPECT_TRUE(escaping.escaping);
+  EXPECT_FALSE(escaping.blocked);
+  EXPECT_GT(escaping.twist.v, 0.0);
+  setup.mppi.escape_distance = 0.0;
+  const LocalCommand stopped = command(setup);
+  EXPECT_FALSE(stopped.escaping);
+  EXPECT_TRUE(stopped.blocked);
 }
 
 TEST(NavigationLoop, SameSeedSameTrajectory) {

@@ -19,7 +19,8 @@ namespace terranav {
 /// One command of a local controller.
 struct LocalCommand {
   Twist twist;
-  bool blocked = false;  ///< no admissible motion: the controller returned a stop
+  bool blocked = false;   ///< no admissible motion: the controller returned a stop
+  bool escaping = false;  ///< the robot's own state was a collision, and the command leaves it
 };
 
 /// A local controller on a live map.

@@ -144,9 +144,10 @@ struct NavigationResult {
   double path_length_m = 0.0;
   double final_distance_m = 0.0;  ///< to the last waypoint
   int blocked_steps = 0;
-  int recoveries = 0;                  ///< back-ups after blocked steps
-  int replans = 0;                     ///< planner runs that returned a path
-  int plan_failures = 0;               ///< planner runs that did not (the previous path was kept)
+  int recoveries = 0;     ///< back-ups after blocked steps
+  int escape_steps = 0;   ///< control steps leaving a collision state (MppiParams::escape_distance)
+  int replans = 0;        ///< planner runs that returned a path
+  int plan_failures = 0;  ///< planner runs that did not (the previous path was kept)
   std::vector<double> control_time_s;  ///< wall time of each local control computation
   std::vector<NavigationUpdate> updates;
   ElevationMap final_map;  ///< the live map at the end
