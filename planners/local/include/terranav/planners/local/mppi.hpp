@@ -45,8 +45,9 @@ struct MppiParams {
   bool include_mean_sample = false;
   /// When the robot's own state is a collision (it drove next to an edge that the map has only
   /// now seen), let samples leave it: their leading collision states within this distance (m)
-  /// of the robot do not count (CostContext::escape_m). 0: off, every sample collides and
-  /// the robot stops.
+  /// of the robot, and no closer to an untraversable cell, do not count (CostContext::escape_m).
+  /// Never from a state on an untraversable cell. 0: off, every sample collides and the robot
+  /// stops.
   double escape_distance = 0.0;
   int threads = 1;  ///< sample blocks rolled out and scored in parallel (1 = single thread)
   std::uint64_t seed = 1;
