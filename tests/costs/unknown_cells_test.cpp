@@ -1,6 +1,7 @@
 // costs.<term>.unknown_cells: each terrain term reads the unknown cells around a state as
 // untraversable, as a collision only, or as traversable.
 
+#include <cmath>
 #include <limits>
 #include <sstream>
 
@@ -63,6 +64,14 @@ TEST(UnknownCells, SlopeTraversabilityBandCollisionOrNothingAroundUnseenGround) 
   // A state on an unknown cell is a collision whatever the term reads.
   for (const TerrainModel* m : {&untraversable, &collision, &traversable})
     EXPECT_TRUE(collisionAt(*m, 45, y));
+  // The clearance an escape compares is the one the term tests: to the undecided cells when
+  // unknown cells count (the stricter of both readings for `collision`), none for `traversable`.
+  const Eigen::Vector2d c30 = centreOf(untraversable, 30, y);
+  const float strict = untraversable.costModel().clearanceAt(c30.x(), c30.y());
+  EXPECT_NEAR(strict, 0.35f, 0.051f);
+  EXPECT_EQ(collision.costModel().clearanceAt(c30.x(), c30.y()), strict);
+  EXPECT_TRUE(std::isinf(traversable.costModel().clearanceAt(c30.x(), c30.y())));
+  EXPECT_EQ(traversable.costModel().clearanceAt(-1.0, -1.0), 0.0f);  // off the map
   // The layers known-only reading uses exist only where a term reads them.
   EXPECT_TRUE(untraversable.layers().known_only.empty());
   EXPECT_FALSE(collision.layers().known_only.empty());
