@@ -68,6 +68,10 @@ TerrainCostModel::TerrainCostModel(const ElevationMap& map, const TerrainLayers&
       terrain_terms_.push_back(a.model.get());
       unknown_cells_.push_back(t.unknown_cells);
       needs_ |= termNeeds(t, *a.model);
+      if (a.model->needs() & kNeedsClearance) {
+        clearance_reads_strict_ |= t.unknown_cells != UnknownCells::kTraversable;
+        clearance_reads_known_ |= t.unknown_cells != UnknownCells::kUntraversable;
+      }
     }
     terms_.push_back(std::move(a));
   }
@@ -200,16 +204,8 @@ float TerrainCostModel::clearanceAt(double x, double y) const {
   const float known = separate_known_only_
                           ? layers_.known_only.distance_to_untraversable_m(cell->ix, cell->iy)
                           : strict;
-  float clearance = INFINITY;
-  bool read = false;
-  for (std::size_t j = 0; j < terrain_terms_.size(); ++j) {
-    if (!(terrain_terms_[j]->needs() & kNeedsClearance)) continue;
-    read = true;
-    const UnknownCells u = unknown_cells_[j];
-    if (u != UnknownCells::kTraversable) clearance = std::min(clearance, strict);
-    if (u != UnknownCells::kUntraversable) clearance = std::min(clearance, known);
-  }
-  return read ? clearance : strict;
+  if (!clearance_reads_known_) return strict;  // also when no term tests clearance
+  return clearance_reads_strict_ ? std::min(strict, known) : known;
 }
 
 TerrainState TerrainCostModel::stateAt(double x, double y) const {

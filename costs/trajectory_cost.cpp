@@ -62,17 +62,6 @@ CostScratch TrajectoryCost::makeScratch(int samples) const {
   return sc;
 }
 
-bool TrajectoryCost::isCollisionState(double x, double y) const {
-  const int flag = terrain_.stride() - 1;
-  const float fx = static_cast<float>(x), fy = static_cast<float>(y);
-  if (params().evaluation == TerrainEvaluation::kReference) {
-    std::vector<float> row(static_cast<std::size_t>(terrain_.stride()));
-    terrain_.referenceRow(fx, fy, row.data());
-    return row[static_cast<std::size_t>(flag)] > 0.0f;
-  }
-  return terrain_.row(terrain_.cellIndex(fx, fy))[flag] > 0.0f;
-}
-
 void TrajectoryCost::accumulate(const RolloutBatch& batch, const CostContext& context,
                                 CostScratch& sc, std::vector<int>* first_collision) const {
   const int samples = batch.samples();

@@ -154,7 +154,7 @@ MppiCommand MppiController::computeCommand(const Pose2& pose, const Twist& curre
   MppiCommand out;
   // No escape from a state on an untraversable cell: there a wheel may already hang over an
   // edge, and stopping is the safer failure.
-  if (params_.escape_distance > 0.0 && cost_->isCollisionState(pose.x, pose.y) &&
+  if (params_.escape_distance > 0.0 && cost_->terrain().stateAt(pose.x, pose.y).collision &&
       cost_->terrain().clearanceAt(pose.x, pose.y) > 0.0f) {
     context.escape_m = params_.escape_distance;
     context.escape_from = pose;
@@ -190,6 +190,7 @@ MppiCommand MppiController::computeCommand(const Pose2& pose, const Twist& curre
       // Every sample collides: stop and start cold next time.
       out.twist = Twist{};
       out.status = MppiStatus::kAllCollision;
+      out.escaping = false;
       mean_v_.setZero();
       mean_w_.setZero();
       last_v_.setZero();

@@ -40,8 +40,7 @@ class MppiLocalController final : public LocalController {
                               const Pose2& goal) override {
     TERRANAV_REQUIRE(controller_ != nullptr, name_, "map", "setMap() was not called", "");
     const MppiCommand c = controller_->computeCommand(pose, current, reference, goal);
-    return {c.twist, c.status == MppiStatus::kAllCollision,
-            c.escaping && c.status == MppiStatus::kOk};
+    return {c.twist, c.status == MppiStatus::kAllCollision, c.escaping};
   }
 
  private:

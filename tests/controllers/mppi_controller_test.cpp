@@ -143,7 +143,7 @@ TEST(TrajectoryCostEscape, OnlyLeadingStatesNearTheStartAndNoCloserToTheWallAreF
   const TrajectoryCost cost(model);
   // The start 0.2 m from the wall, inside the 0.3 m footprint radius: a collision state.
   const double x0 = 2.8, y0 = 2.0;
-  ASSERT_TRUE(cost.isCollisionState(x0, y0));
+  ASSERT_TRUE(model.stateAt(x0, y0).collision);
   ASSERT_GT(model.clearanceAt(x0, y0), 0.0f);
   std::vector<double> away, toward, along, back, ys(10, y0), ys_along;
   for (int i = 1; i <= 10; ++i) {

@@ -129,6 +129,8 @@ class TerrainCostModel {
   unsigned needs_ = kNeedsNothing;
   /// True when some term reads the known-only layers and they differ from the analysis layers.
   bool separate_known_only_ = false;
+  /// Which readings of the clearance the terms that test it use (clearanceAt).
+  bool clearance_reads_strict_ = false, clearance_reads_known_ = false;
   std::vector<float> table_;
   int stride_ = 1;
   float origin_x_ = 0.0f, origin_y_ = 0.0f, inv_resolution_ = 1.0f;

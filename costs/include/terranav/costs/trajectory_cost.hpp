@@ -61,9 +61,6 @@ class TrajectoryCost {
   const CostParams& params() const { return terrain_.params(); }
   /// A scratch sized for `samples` (allocates; call once per user).
   CostScratch makeScratch(int samples) const;
-  /// Whether a state at (x, y) is a collision, read as the rollouts read it (the table row, or
-  /// the literal row in the reference evaluation mode).
-  bool isCollisionState(double x, double y) const;
 
   /// Batch evaluation: total cost per sample into `total` (size = samples) and 1/0 collision
   /// flags into scratch.collision. No allocation when scratch is sized and the reference has at

@@ -75,7 +75,7 @@ struct MppiCommand {
   MppiStatus status = MppiStatus::kOk;
   double min_cost = 0.0;   ///< lowest sample cost of the last iteration
   int collision_free = 0;  ///< collision-free samples in the last iteration
-  bool escaping = false;   ///< the robot's state was a collision and samples could leave it
+  bool escaping = false;   ///< the robot's state was a collision, and samples leave it
 };
 
 /// MPPI controller with preallocated batches; one instance per thread of use.
