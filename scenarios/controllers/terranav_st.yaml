@@ -2,6 +2,13 @@
 # line is commented). Keys follow Nav2's MPPI controller where the meaning is the same.
 # Footprint radius, velocity and acceleration limits and the critical slope and roughness are
 # the robot's (scenarios/robots/), not the controller's.
+# Every terrain term reads the unknown cells of a live map as traversable (a state on an unknown
+# cell is still a collision). With the default reading every unseen patch carries the
+# Slope-Traversability band, and the camera never sees the ground beside the robot, so the
+# closed loop (`navigate`) stops at once on fresh terrain: over `scripts/navigate_trial.sh 12`
+# (8 wall-and-hill maps with a path, both plants) 0 of 16 goals against 7 of 16 with this
+# reading; on sim_world's route (seeds 1-8, kinematic) 4 against 6 of 8. On fully known maps, as
+# every Table 1 map is, both readings give the same costs (Table 1 unchanged in every row).
 name: terranav_st
 description: "Tuned MPPI, Slope-Traversability cost"
 mppi:
@@ -26,9 +33,9 @@ costs:
   goal_angle: {enabled: true, cost_weight: 1.0, cost_power: 1.0, threshold: 0.2}   # goal_angle_cost_*
   backward: {enabled: true, cost_weight: 50.0, cost_power: 1.0}    # backward_motion_cost_weight
   control_effort: {enabled: false, cost_weight: 1.0, cost_power: 1.0}
-  slope_traversability: {enabled: true, cost_weight: 10.0, cost_power: 1.0, inflation_radius: 0.5}  # weight halved, inflation 0.75 -> 0.5: closer to edges, shorter detours
-  slope: {enabled: true, cost_weight: 10.0, cost_power: 1.0}       # slope_cost_*
-  roughness: {enabled: true, cost_weight: 1000.0, cost_power: 1.0} # roughness_cost_*
+  slope_traversability: {enabled: true, cost_weight: 10.0, cost_power: 1.0, inflation_radius: 0.5, unknown_cells: traversable}  # weight halved, inflation 0.75 -> 0.5: closer to edges, shorter detours
+  slope: {enabled: true, cost_weight: 10.0, cost_power: 1.0, unknown_cells: traversable}       # slope_cost_*
+  roughness: {enabled: true, cost_weight: 1000.0, cost_power: 1.0, unknown_cells: traversable} # roughness_cost_*
 terrain:
   sock_delta_m: 0.15       # slope_traversability_delta
   sock_lambda: 5.0         # slope_traversability_lambda

@@ -11,6 +11,9 @@
 #  - cost_weight 500: a step just under the critical value costs 10, what the
 #    Slope-Traversability term costs just before its own collision (value 1 x weight 10), so
 #    both terrain terms reach the same cost at their limits.
+# Every terrain term reads the unknown cells of a live map as traversable, as in terranav_st.yaml
+# (a state on an unknown cell is still a collision). On fully known maps both readings give the
+# same costs.
 name: terranav_st_step
 description: "Tuned MPPI, Slope-Traversability cost and footprint step limit"
 mppi:
@@ -35,10 +38,10 @@ costs:
   goal_angle: {enabled: true, cost_weight: 1.0, cost_power: 1.0, threshold: 0.2}   # goal_angle_cost_*
   backward: {enabled: true, cost_weight: 50.0, cost_power: 1.0}    # backward_motion_cost_weight
   control_effort: {enabled: false, cost_weight: 1.0, cost_power: 1.0}
-  slope_traversability: {enabled: true, cost_weight: 10.0, cost_power: 1.0, inflation_radius: 0.5}  # weight halved, inflation 0.75 -> 0.5: closer to edges, shorter detours
-  slope: {enabled: true, cost_weight: 10.0, cost_power: 1.0}       # slope_cost_*
-  roughness: {enabled: true, cost_weight: 1000.0, cost_power: 1.0} # roughness_cost_*
-  step: {enabled: true, cost_weight: 500.0, cost_power: 1.0, critical_m: 0.02}  # see the header
+  slope_traversability: {enabled: true, cost_weight: 10.0, cost_power: 1.0, inflation_radius: 0.5, unknown_cells: traversable}  # weight halved, inflation 0.75 -> 0.5: closer to edges, shorter detours
+  slope: {enabled: true, cost_weight: 10.0, cost_power: 1.0, unknown_cells: traversable}       # slope_cost_*
+  roughness: {enabled: true, cost_weight: 1000.0, cost_power: 1.0, unknown_cells: traversable} # roughness_cost_*
+  step: {enabled: true, cost_weight: 500.0, cost_power: 1.0, critical_m: 0.02, unknown_cells: traversable}  # see the header
 terrain:
   sock_delta_m: 0.15       # slope_traversability_delta
   sock_lambda: 5.0         # slope_traversability_lambda

@@ -1,7 +1,9 @@
 // The closed loop on small maps: a wall beyond the camera's first view is driven round once the
 // map shows it, runs repeat for a seed, the route mode visits its waypoints in order, the
 // planner's inpainting fills unknown cells from their known neighbours, MPPI leaves a collision
-// state beside a wall when its preset says so, and bad options and goals are rejected by name.
+// state beside a wall when its preset says so, the robot turns round a wall end beside ground it
+// has not seen, the live map knows every cell under a robot larger than the paper's, and bad
+// options and goals are rejected by name.
 
 #include <cmath>
 #include <string>
@@ -47,8 +49,9 @@ struct LoopRun {
 };
 
 LoopRun runLoop(const ElevationMap& truth, const Pose2& start, const Path& waypoints,
-                const std::string& planner, std::uint64_t seed, bool dwa = false) {
-  const ControllerSetup setup = setupOf(dwa ? "authors_st" : "terranav_sr", RobotParams{});
+                const std::string& planner, std::uint64_t seed, bool dwa = false,
+                const std::string& mppi_preset = "terranav_sr") {
+  const ControllerSetup setup = setupOf(dwa ? "authors_st" : mppi_preset, RobotParams{});
   NavigationWorld world;
   world.truth = &truth;
   world.robot = &setup.terrain.robot;
@@ -92,6 +95,60 @@ TEST(NavigationLoop, GoesRoundAWallTheFirstMapDidNotShow) {
   EXPECT_FALSE(r.updates.empty());
   // The live map grew while the robot drove.
   EXPECT_GT(r.updates.back().known_share, r.updates.front().known_share);
+}
+
+// The way from one side of a 0.3 m wall to the other turns round its end, 2.5 m up a 5 m wide
+// map: the ground just behind the wall stays unseen until the robot is past the end, so for a
+// while the footprint of every way on lies partly on cells the live map does not know.
+TEST(NavigationLoop, TurnsRoundAWallEndBesideUnseenGround) {
+  GridGeometry g;
+  g.resolution = 0.05;
+  g.size_x = 160;
+  g.size_y = 100;
+  ElevationMap truth(g, Eigen::MatrixXf::Zero(g.size_x, g.size_y));
+  for (int iy = 0; iy < g.size_y; ++iy)
+    for (int ix = 0; ix < g.size_x; ++ix) {
+      const Eigen::Vector2d c = g.cellCenter({ix, iy});
+      if (c.x() > 3.9 && c.x() < 4.1 && c.y() < 2.5) truth.at(ix, iy) = 0.3f;
+    }
+  for (const char* preset : {"terranav_sr", "terranav_st"}) {
+    const NavigationResult r =
+        runLoop(truth, {1.5, 1.0, 0.0}, {{6.5, 1.0, 0.0}}, "thetastar", 1, false, preset).result;
+    EXPECT_EQ(r.status, NavigationStatus::kReached) << preset << ": " << toString(r.status);
+    for (const Pose2& p : r.trajectory) ASSERT_FALSE(p.x > 3.9 && p.x < 4.1 && p.y < 2.5);
+  }
+}
+
+// The camera never sees the ground beside the robot: the footprint fill must cover the whole
+// footprint of a robot larger than the paper's (0.3 m here against its 0.2 m), at every update.
+TEST(NavigationLoop, TheLiveMapKnowsEveryCellUnderTheRobot) {
+  const ElevationMap truth = wallMap(false);
+  const ControllerSetup setup = setupOf("terranav_sr", RobotParams{});
+  ASSERT_GT(setup.terrain.robot.footprint_radius_m, 0.25);
+  NavigationWorld world;
+  world.truth = &truth;
+  world.robot = &setup.terrain.robot;
+  world.planning = setup.terrain;
+  NavigationOptions options;
+  options.time_limit_s = 30.0;
+  const auto controller = makeMppiLocalController("MPPI-SR", setup, 1);
+  int updates = 0, unknown_under_robot = 0;
+  const NavigationResult r = navigate(
+      world, {0.5, 2.0, 0.0}, {{6.0, 1.0, 0.0}}, *controller, options,
+      [&](const NavigationSnapshot& s) {
+        ++updates;
+        const Pose2 pose = s.trajectory->empty() ? Pose2{0.5, 2.0, 0.0} : s.trajectory->back();
+        const GridGeometry& lg = s.live_map->geometry();
+        for (int iy = 0; iy < lg.size_y; ++iy)
+          for (int ix = 0; ix < lg.size_x; ++ix)
+            if ((lg.cellCenter({ix, iy}) - pose.position()).norm() <=
+                    setup.terrain.robot.footprint_radius_m &&
+                !s.live_map->isKnown(ix, iy))
+              ++unknown_under_robot;
+      });
+  EXPECT_EQ(r.status, NavigationStatus::kReached) << toString(r.status);
+  EXPECT_GT(updates, 3);
+  EXPECT_EQ(unknown_under_robot, 0);
 }
 
 TEST(NavigationLoop, MppiLocalControllerEscapesBesideAWallWhenItsPresetSaysSo) {
