@@ -5,11 +5,12 @@
 # skipped. `terranav navigate --start --goal` runs on each map for every preset and plant given;
 # prints one line per run and the goals reached per preset and plant.
 # Usage: scripts/navigate_trial.sh [MAPS] [PRESET...]   (default: 12 maps, terranav_sr terranav_st)
-# Env: PLANTS (default "kinematic bullet"), TERRANAV (the binary), OUT (scenario and figure
-# folder, default a fresh temporary one).
+# Env: FIRST (the first map's seed, default 1), PLANTS (default "kinematic bullet"), TERRANAV
+# (the binary), OUT (scenario and figure folder, default a fresh temporary one).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 maps=${1:-12}
+first=${FIRST:-1}
 shift || true
 presets=("$@")
 [[ ${#presets[@]} -gt 0 ]] || presets=(terranav_sr terranav_st)
@@ -19,7 +20,7 @@ out=${OUT:-$(mktemp -d)}
 mkdir -p "$out"
 
 declare -A reached runs
-for ((seed = 1; seed <= maps; ++seed)); do
+for ((seed = first; seed < first + maps; ++seed)); do
   wall_end=$(awk -v s="$seed" 'BEGIN { printf "%.2f", 4.5 + 1.5 * ((s * 7) % 11) / 10 }')
   scenario="$out/wall_hills_$seed.yaml"
   cat >"$scenario" <<EOF

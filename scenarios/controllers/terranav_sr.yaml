@@ -2,6 +2,10 @@
 # line is commented). Keys follow Nav2's MPPI controller where the meaning is the same.
 # Footprint radius, velocity and acceleration limits and the critical slope and roughness are
 # the robot's (scenarios/robots/), not the controller's.
+# The terrain terms keep the default reading of a live map's unknown cells: a footprint that
+# reaches one is a collision, since unseen ground may hide a drop. On terrain where walls hide
+# the ground, not drops, `unknown_cells: traversable` on slope and roughness reaches far more
+# goals (README, "Fresh terrain").
 name: terranav_sr
 description: "Tuned MPPI, Slope-Roughness cost"
 mppi:

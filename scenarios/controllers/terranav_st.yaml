@@ -5,10 +5,11 @@
 # Every terrain term reads the unknown cells of a live map as traversable (a state on an unknown
 # cell is still a collision). With the default reading every unseen patch carries the
 # Slope-Traversability band, and the camera never sees the ground beside the robot, so the
-# closed loop (`navigate`) stops at once on fresh terrain: over `scripts/navigate_trial.sh 12`
-# (8 wall-and-hill maps with a path, both plants) 0 of 16 goals against 7 of 16 with this
-# reading; on sim_world's route (seeds 1-8, kinematic) 4 against 6 of 8. On fully known maps, as
-# every Table 1 map is, both readings give the same costs (Table 1 unchanged in every row).
+# closed loop (`navigate`) stops at once on fresh terrain: over `FIRST=31
+# scripts/navigate_trial.sh 60` (25 wall-and-hill maps with a path, both plants) 0 of 50 goals
+# against 35 of 50 with this reading; on sim_world's route (seeds 1-10, kinematic) 5 against 8 of
+# 10 (README, "Fresh terrain"). On fully known maps, as every Table 1 map is, both readings
+# give the same costs (Table 1 unchanged in every row).
 name: terranav_st
 description: "Tuned MPPI, Slope-Traversability cost"
 mppi:
