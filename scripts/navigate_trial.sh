@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Closed-loop trial on fresh terrain: MAPS seeded 8 x 8 m scenarios (Gaussian hills and a 0.5 m
 # wall across the way, open at one end, 4.5 to 6.0 m up), each with a start 1.5 m from the west
-# edge facing a goal 5.5 m east of it behind the wall. Maps with no path on the ground truth are
-# skipped. `terranav navigate --start --goal` runs on each map for every preset and plant given;
-# prints one line per run and the goals reached per preset and plant.
+# edge facing a goal 5.5 m east of it behind the wall. Maps with no path on the ground truth (or
+# a hill under the start or the goal) are skipped. `terranav navigate --start --goal` runs on
+# each map for every preset and plant given; prints one line per run and the goals reached per
+# preset and plant.
 # Usage: scripts/navigate_trial.sh [MAPS] [PRESET...]   (default: 12 maps, terranav_sr terranav_st)
 # Env: FIRST (the first map's seed, default 1), PLANTS (default "kinematic bullet"), TERRANAV
 # (the binary), OUT (scenario and figure folder, default a fresh temporary one).
@@ -34,9 +35,9 @@ terrain:
     - {type: bumps, count: 6, amplitude: [0.1, 0.35], radius: [0.3, 0.8]}
     - {type: box, min: [3.9, 0.0], max: [4.1, $wall_end], top: 0.5}
 EOF
-  if ! "$terranav" plan "$scenario" --start 1.5,2 --goal 7,2 -o "$out/plan_$seed.png" 2>&1 |
-    grep -q "status solved"; then
-    echo "wall_hills_$seed: no path on the ground truth, skipped"
+  plan=$("$terranav" plan "$scenario" --start 1.5,2 --goal 7,2 -o "$out/plan_$seed.png" 2>&1 || true)
+  if ! grep -q "status solved" <<<"$plan"; then
+    echo "wall_hills_$seed: skipped (no path on the ground truth, or a hill under the start or goal)"
     continue
   fi
   for preset in "${presets[@]}"; do
