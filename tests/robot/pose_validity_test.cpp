@@ -162,7 +162,9 @@ TEST(PoseValidity, MasksMatchThePerPoseReference) {
       // not all.
       bool all = true;
       for (int k = 0; k < 16; ++k) all = all && validity.isValid({c.x(), c.y(), k * M_PI / 8});
-      if (validity.allYawsMask()(ix, iy)) EXPECT_TRUE(all) << ix << "," << iy;
+      if (validity.allYawsMask()(ix, iy)) {
+        EXPECT_TRUE(all) << ix << "," << iy;
+      }
     }
   EXPECT_GT(base_free, 100);
   EXPECT_GT(base_blocked, 100);

@@ -40,7 +40,9 @@ struct LiveMappingOptions {
   double camera_height_m = 0.3;    ///< above the robot's base, on its centre
   double camera_pitch_rad = 0.45;  ///< below the horizon
   OdometryParams odometry;         ///< exact by default
-  ElevationMapperParams mapper;    ///< its noise model is replaced by the camera's
+  /// Its noise model is replaced by the camera's, and its footprint fills reach at least one
+  /// cell beyond the robot's footprint.
+  ElevationMapperParams mapper;
   /// Cell size of the live map over the truth's rectangle, m; 0: the truth's. Coarser than the
   /// camera's footprint on the ground (a 160 x 120 image leaves 2 cm cells sparse beyond 1-2 m)
   /// so that a scan covers the cells it looks at.
