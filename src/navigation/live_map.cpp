@@ -8,10 +8,19 @@
 namespace terranav {
 namespace {
 
-ElevationMapperParams mapperParams(const LiveMappingOptions& o) {
+// The mapper's settings; with a footprint radius, its fills reach one cell of `resolution_m`
+// beyond it (the paper's 0.4 and 0.25 m fills suit its 0.2 m footprint; the camera never sees
+// the ground beside the robot, and unknown cells under a larger robot stop its controller).
+ElevationMapperParams mapperParams(const LiveMappingOptions& o, double footprint_radius_m = 0.0,
+                                   double resolution_m = 0.0) {
   ElevationMapperParams p = o.mapper;
   p.noise = o.camera.noise;  // the mapper models the noise the camera has
   p.robot_centric = false;
+  if (footprint_radius_m > 0.0) {
+    const double cover = footprint_radius_m + resolution_m;
+    p.footprint_fill.radius_m = std::max(p.footprint_fill.radius_m, cover);
+    p.footprint_fill.startup_radius_m = std::max(p.footprint_fill.startup_radius_m, cover);
+  }
   return p;
 }
 
@@ -31,6 +40,12 @@ GridGeometry liveGeometry(const GridGeometry& truth, double resolution_m) {
   return g;
 }
 
+ElevationMapper liveMapper(const ElevationMap& truth, const LiveMappingOptions& o,
+                           double footprint_radius_m) {
+  const GridGeometry g = liveGeometry(truth.geometry(), o.resolution_m);
+  return ElevationMapper(g, mapperParams(o, footprint_radius_m, g.resolution));
+}
+
 }  // namespace
 
 void LiveMappingOptions::validate(const std::string& source) const {
@@ -48,11 +63,11 @@ void LiveMappingOptions::validate(const std::string& source) const {
 }
 
 LiveMap::LiveMap(const ElevationMap& truth, const LiveMappingOptions& options,
-                 const Eigen::Isometry3d& true_base, std::uint64_t seed)
+                 const Eigen::Isometry3d& true_base, std::uint64_t seed, double footprint_radius_m)
     : truth_(truth),
       options_(options),
       camera_(options.camera),
-      mapper_(liveGeometry(truth.geometry(), options.resolution_m), mapperParams(options)),
+      mapper_(liveMapper(truth, options, footprint_radius_m)),
       odometry_(options.odometry, true_base, deriveSeed(seed, 1)),
       camera_rng_(deriveSeed(seed, 2)) {
   mount_ = Eigen::Isometry3d::Identity();

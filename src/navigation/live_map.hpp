@@ -16,9 +16,10 @@ namespace terranav {
 
 class LiveMap {
  public:
-  /// Starts the odometry at the robot's true base pose.
+  /// Starts the odometry at the robot's true base pose. With footprint_radius_m > 0 the
+  /// footprint fills reach at least one cell beyond the robot's footprint.
   LiveMap(const ElevationMap& truth, const LiveMappingOptions& options,
-          const Eigen::Isometry3d& true_base, std::uint64_t seed);
+          const Eigen::Isometry3d& true_base, std::uint64_t seed, double footprint_radius_m = 0.0);
 
   /// The robot moved to `true_base` (call every control step, so the odometry integrates it).
   void move(const Eigen::Isometry3d& true_base) { odometry_.step(true_base); }

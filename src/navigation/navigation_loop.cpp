@@ -223,16 +223,8 @@ Loop::Loop(const NavigationWorld& world, const Pose2& start, const Path& waypoin
   const DiffDriveLimits limits = world.robot->driveLimits();
   plant_ = makePlant(world.plant, {world.truth, world.solids, world.robot}, limits, start,
                      options.control_dt_s);
-  // The paper's fills (0.4 m at start-up, 0.25 m after) suit its 0.2 m footprint; for a larger
-  // robot they reach one cell beyond its footprint, else the cells under its edge that the camera
-  // never sees stay unknown, and a controller for which they are collisions stops.
-  LiveMappingOptions mapping = options.mapping;
-  FootprintFillParams& fill = mapping.mapper.footprint_fill;
-  const double cover = world.robot->footprint_radius_m +
-                       (mapping.resolution_m > 0 ? mapping.resolution_m : g.resolution);
-  fill.radius_m = std::max(fill.radius_m, cover);
-  fill.startup_radius_m = std::max(fill.startup_radius_m, cover);
-  live_ = std::make_unique<LiveMap>(*world.truth, mapping, robotBase(), options.seed);
+  live_ = std::make_unique<LiveMap>(*world.truth, options.mapping, robotBase(), options.seed,
+                                    world.robot->footprint_radius_m);
 }
 
 double Loop::timeLimit() const {

@@ -14,6 +14,8 @@
 #include "terranav/costs/terrain_model.hpp"
 #include "terranav/navigation/navigation_loop.hpp"
 #include "terranav/planners/local/controller_preset.hpp"
+#include "terranav/terrain/footprint_disk.hpp"
+#include "terranav/terrain/terrain_builder.hpp"
 
 namespace terranav {
 namespace {
@@ -43,6 +45,14 @@ ElevationMap wallMap(bool wall) {
 
 bool inWall(const Pose2& p) { return p.x > 4.9 && p.x < 5.1 && p.y > 1.2; }
 
+NavigationWorld worldOf(const ElevationMap& truth, const ControllerSetup& setup) {
+  NavigationWorld world;
+  world.truth = &truth;
+  world.robot = &setup.terrain.robot;
+  world.planning = setup.terrain;
+  return world;
+}
+
 struct LoopRun {
   NavigationResult result;
   bool first_map_knew_the_wall = false;
@@ -52,10 +62,7 @@ LoopRun runLoop(const ElevationMap& truth, const Pose2& start, const Path& waypo
                 const std::string& planner, std::uint64_t seed, bool dwa = false,
                 const std::string& mppi_preset = "terranav_sr") {
   const ControllerSetup setup = setupOf(dwa ? "authors_st" : mppi_preset, RobotParams{});
-  NavigationWorld world;
-  world.truth = &truth;
-  world.robot = &setup.terrain.robot;
-  world.planning = setup.terrain;
+  const NavigationWorld world = worldOf(truth, setup);
   NavigationOptions options;
   options.planner = planner;
   options.seed = seed;
@@ -105,12 +112,8 @@ TEST(NavigationLoop, TurnsRoundAWallEndBesideUnseenGround) {
   g.resolution = 0.05;
   g.size_x = 160;
   g.size_y = 100;
-  ElevationMap truth(g, Eigen::MatrixXf::Zero(g.size_x, g.size_y));
-  for (int iy = 0; iy < g.size_y; ++iy)
-    for (int ix = 0; ix < g.size_x; ++ix) {
-      const Eigen::Vector2d c = g.cellCenter({ix, iy});
-      if (c.x() > 3.9 && c.x() < 4.1 && c.y() < 2.5) truth.at(ix, iy) = 0.3f;
-    }
+  ElevationMap truth = makeFlatMap(g, 0.0);
+  drawBox(truth, {{3.9, 0.0}, {4.1, 2.5}}, 0.3, HeightCombine::kMax);
   for (const char* preset : {"terranav_sr", "terranav_st"}) {
     const NavigationResult r =
         runLoop(truth, {1.5, 1.0, 0.0}, {{6.5, 1.0, 0.0}}, "thetastar", 1, false, preset).result;
@@ -125,10 +128,7 @@ TEST(NavigationLoop, TheLiveMapKnowsEveryCellUnderTheRobot) {
   const ElevationMap truth = wallMap(false);
   const ControllerSetup setup = setupOf("terranav_sr", RobotParams{});
   ASSERT_GT(setup.terrain.robot.footprint_radius_m, 0.25);
-  NavigationWorld world;
-  world.truth = &truth;
-  world.robot = &setup.terrain.robot;
-  world.planning = setup.terrain;
+  const NavigationWorld world = worldOf(truth, setup);
   NavigationOptions options;
   options.time_limit_s = 30.0;
   const auto controller = makeMppiLocalController("MPPI-SR", setup, 1);
@@ -138,13 +138,9 @@ TEST(NavigationLoop, TheLiveMapKnowsEveryCellUnderTheRobot) {
       [&](const NavigationSnapshot& s) {
         ++updates;
         const Pose2 pose = s.trajectory->empty() ? Pose2{0.5, 2.0, 0.0} : s.trajectory->back();
-        const GridGeometry& lg = s.live_map->geometry();
-        for (int iy = 0; iy < lg.size_y; ++iy)
-          for (int ix = 0; ix < lg.size_x; ++ix)
-            if ((lg.cellCenter({ix, iy}) - pose.position()).norm() <=
-                    setup.terrain.robot.footprint_radius_m &&
-                !s.live_map->isKnown(ix, iy))
-              ++unknown_under_robot;
+        for (const CellIndex& c : diskCells(s.live_map->geometry(), pose.position(),
+                                            setup.terrain.robot.footprint_radius_m))
+          if (!s.live_map->isKnown(c.ix, c.iy)) ++unknown_under_robot;
       });
   EXPECT_EQ(r.status, NavigationStatus::kReached) << toString(r.status);
   EXPECT_GT(updates, 3);
