@@ -29,6 +29,10 @@ void addBenchTable2Command(CLI::App& app, const std::vector<std::string>& comman
   cmd->add_option("--plant", o->plant, "kinematic or bullet")->capture_default_str();
   cmd->add_option("--time-limit", o->time_limit_s, "Simulated seconds per run")
       ->capture_default_str();
+  cmd->add_option("--command-delay", o->command_delay,
+                  "Time each command takes to reach the robot: none, paper (MPPI-SR 21 ms, "
+                  "MPPI-ST 90 ms: the paper's step times; DWA none), or seconds in [0, 0.1)")
+      ->capture_default_str();
   addResumableBenchTail(*cmd, o, command_line, [](const Table2Options& options, std::ostream& out) {
     runTable2(options, out);
   });

@@ -55,6 +55,10 @@ void addNavigateCommand(CLI::App& app) {
                   "Simulated seconds before a timeout (0: five times the route at the robot's top "
                   "speed, plus 60 s)")
       ->capture_default_str();
+  cmd->add_option("--command-delay", o->command_delay_s,
+                  "Seconds each command takes to reach the robot, the previous one in force "
+                  "until then (a controller whose step takes this long), in [0, 0.1)")
+      ->capture_default_str();
   cmd->add_option("--unseen-cost", o->unseen_cost_per_m,
                   "The global planner's extra cost per metre through cells the live map does not "
                   "know yet (flat known ground costs 1 per metre; 0: unseen ground as if flat)")

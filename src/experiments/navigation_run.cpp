@@ -42,6 +42,9 @@ void checkOptions(const NavigationRunOptions& o) {
   TERRANAV_REQUIRE(std::isfinite(o.time_limit_s) && o.time_limit_s >= 0.0 && o.time_limit_s <= 1e6,
                    "navigate", "--time-limit", "must be in [0, 1e6] s (0: automatic)",
                    toText(o.time_limit_s));
+  TERRANAV_REQUIRE(o.command_delay_s >= 0.0 && o.command_delay_s < NavigationOptions{}.control_dt_s,
+                   "navigate", "--command-delay", "must be in [0, 0.1) s",
+                   toText(o.command_delay_s));
   if (!o.output.empty()) viz::requirePngPath(o.output, "navigate", "--output");
 }
 
@@ -138,6 +141,7 @@ void runNavigation(const NavigationRunOptions& o, std::ostream& out) {
   options.seed = o.seed;
   options.time_limit_s = o.time_limit_s;
   options.unseen_cost_per_m = o.unseen_cost_per_m;
+  options.command_delay_s = o.command_delay_s;
   options.validate("navigate --unseen-cost");
   if (!o.route) {  // a route's waypoints may sit on edges: the loop aims near them
     const NavTask task = o.line_given

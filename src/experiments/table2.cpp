@@ -23,6 +23,21 @@ namespace fs = std::filesystem;
 
 std::vector<std::string> table2MethodIds() { return {"mppi_sr", "mppi_st", "dwa"}; }
 
+double table2CommandDelay(const Table2Options& o, const std::string& method) {
+  if (o.command_delay == "none") return 0.0;
+  if (o.command_delay == "paper") {  // the paper's Table 2 step times
+    if (method == "mppi_sr") return 0.021;
+    if (method == "mppi_st") return 0.090;
+    return 0.0;
+  }
+  double s = NAN;
+  TERRANAV_REQUIRE(
+      io::parseNumber(o.command_delay, s) && s >= 0.0 && s < NavigationOptions{}.control_dt_s,
+      "bench table2", "--command-delay", "must be none, paper or seconds in [0, 0.1)",
+      o.command_delay);
+  return s;
+}
+
 void Table2Options::validate() const {
   const std::vector<std::string> ids = table2MethodIds();
   for (const std::string& m : methods)
@@ -38,6 +53,7 @@ void Table2Options::validate() const {
   TERRANAV_REQUIRE(std::isfinite(time_limit_s) && time_limit_s > 0 && time_limit_s <= 1e5,
                    "bench table2", "--time-limit", "must be in (0, 1e5] s", toText(time_limit_s));
   TERRANAV_REQUIRE(!output_dir.empty(), "bench table2", "--output", "must not be empty", "");
+  table2CommandDelay(*this, "dwa");
 }
 
 namespace table2 {
@@ -76,6 +92,7 @@ RunRecord runOne(const Job& job, const Scenario& scenario, const WorldFeatures& 
   options.planner = job.reference == "route" ? "route" : "thetastar";
   options.seed = seed;
   options.time_limit_s = o.time_limit_s;
+  options.command_delay_s = table2CommandDelay(o, job.method);
   const auto controller = makeController(job.method, setup, seed);
   const Path waypoints(scenario.route.begin() + 1, scenario.route.end());
   const NavigationResult n =
@@ -113,7 +130,8 @@ std::vector<Job> makeJobs(const Table2Options& o, const Scenario& scenario) {
                  controllerPresetPath(presetName(m), o.source_dir, "bench table2", "--methods"))
         .add("plant", o.plant)
         .add("time_limit_s", io::doubleText(o.time_limit_s))
-        .add("seed", std::to_string(o.seed));
+        .add("seed", std::to_string(o.seed))
+        .add("command_delay_s", io::doubleText(table2CommandDelay(o, m)));
     for (const std::string& ref : references)
       for (int k = 0; k < o.seeds; ++k) {
         Job j{m, ref, k, m + "_" + ref + "_" + o.plant + "_seed" + std::to_string(k), base};

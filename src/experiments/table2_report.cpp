@@ -254,6 +254,22 @@ std::string runsCsv(const std::vector<RunRecord>& runs) {
   return csv.str();
 }
 
+// The delay each method ran with, as the table's header states it.
+std::string commandDelayText(const Table2Options& o) {
+  if (o.command_delay == "none") return "none (each command acts from the pose it was computed at)";
+  std::ostringstream s;
+  const char* separator = "";
+  for (const std::string& m : table2MethodIds()) {
+    s << separator << label(m, "route").substr(0, label(m, "route").find(',')) << " "
+      << 1e3 * table2CommandDelay(o, m) << " ms";
+    separator = ", ";
+  }
+  s << (o.command_delay == "paper" ? " (the paper's step times; it gives none for DWA)" : "")
+    << ": each command acts that long after the pose it was computed at, the previous one in "
+       "force until then";
+  return s.str();
+}
+
 void writeFigure(const Scenario& scenario, const std::vector<RunRecord>& runs,
                  const std::string& reference, const std::string& png) {
   viz::Figure figure = viz::elevationFigure(
@@ -296,7 +312,8 @@ std::string writeReport(const Table2Options& o, const Scenario& scenario,
   std::ostringstream md;
   md << "# Table 2: the closed loop on sim_world\n\n"
      << info.markdown() << "- runs: " << runs.size() << " (" << o.seeds << " seeds, plant "
-     << o.plant << ")\n\n"
+     << o.plant << ")\n"
+     << "- command delay: " << commandDelayText(o) << "\n\n"
      << "Each run drives the ten-segment route of `scenarios/sim_world.yaml` in the closed loop "
         "(`terranav navigate`): mapping and planning every second from the simulated 160 x 120 "
         "camera, the local controller at 10 Hz on the live map. MPPI-SR and MPPI-ST use the "
@@ -325,6 +342,7 @@ std::string writeReport(const Table2Options& o, const Scenario& scenario,
             "from the repository root after `cmake --preset release && cmake --build --preset "
             "release`:\n\n```\nbuild/release/src/apps/terranav bench table2 --output "
          << o.output_dir << " --seeds " << o.seeds << " --plant " << o.plant
+         << (o.command_delay == "none" ? "" : " --command-delay " + o.command_delay)
          << "\n```\n\nFiles: `table2.md` (the paper's outcomes, reproduced or not, and the "
             "numbers with 95 % intervals beside the paper's), `runs.csv` (every run), "
             "`table2_route.png` and `table2_global.png` (the first seed's trajectory of each "

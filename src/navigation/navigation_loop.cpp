@@ -22,6 +22,8 @@ void NavigationOptions::validate(const std::string& source) const {
     TERRANAV_REQUIRE(std::isfinite(v) && v > 0.0, source, key, "must be positive", toText(v));
   };
   positive(control_dt_s, "control_dt_s");
+  TERRANAV_REQUIRE(command_delay_s >= 0.0 && command_delay_s < control_dt_s, source,
+                   "command_delay_s", "must be in [0, control_dt_s)", toText(command_delay_s));
   positive(goal_tolerance_m, "goal_tolerance_m");
   positive(planner_time_limit_s, "planner_time_limit_s");
   positive(reference_length_m, "reference_length_m");
@@ -222,7 +224,7 @@ Loop::Loop(const NavigationWorld& world, const Pose2& start, const Path& waypoin
                      toText(w.x) + " " + toText(w.y));
   const DiffDriveLimits limits = world.robot->driveLimits();
   plant_ = makePlant(world.plant, {world.truth, world.solids, world.robot}, limits, start,
-                     options.control_dt_s);
+                     options.control_dt_s, options.command_delay_s);
   live_ = std::make_unique<LiveMap>(*world.truth, options.mapping, robotBase(), options.seed,
                                     world.robot->footprint_radius_m);
 }

@@ -15,8 +15,8 @@ const std::vector<PoseSample3> kNoSamples;
 
 class KinematicPlant final : public Plant {
  public:
-  KinematicPlant(const DiffDriveLimits& limits, const Pose2& start, double dt)
-      : sim_(DiffDriveModel(limits), start, dt) {}
+  KinematicPlant(const DiffDriveLimits& limits, const Pose2& start, double dt, double delay_s)
+      : sim_(DiffDriveModel(limits), start, dt, delay_s) {}
   PlantKind kind() const override { return PlantKind::kKinematic; }
   void step(const Twist& command) override { sim_.step(command); }
   Pose2 pose() const override { return sim_.pose(); }
@@ -51,7 +51,8 @@ PoseSample3 sampleOf(const BulletWorld& world) {
 
 class BulletPlant final : public Plant {
  public:
-  BulletPlant(const PlantWorld& w, const DiffDriveLimits& limits, const Pose2& start, double dt)
+  BulletPlant(const PlantWorld& w, const DiffDriveLimits& limits, const Pose2& start, double dt,
+              double delay_s)
       : world_(*w.map, w.solids ? *w.solids : std::vector<SolidBox>{}, *w.robot, start,
                w.bullet ? *w.bullet : BulletRobotParams{},
                w.events ? *w.events : EventThresholds{}),
@@ -59,13 +60,22 @@ class BulletPlant final : public Plant {
         dt_(dt) {
     TERRANAV_REQUIRE(std::isfinite(dt) && dt > 0.0, "bullet plant", "dt", "must be positive",
                      toText(dt));
+    TERRANAV_REQUIRE(delay_s >= 0.0 && delay_s < dt, "bullet plant", "command_delay_s",
+                     "must be in [0, dt)", toText(delay_s));
+    // The split falls on whole physics steps, so a period keeps its number of steps.
+    const double physics_dt = (w.bullet ? *w.bullet : BulletRobotParams{}).time_step_s;
+    const double period_steps = static_cast<double>(std::lround(dt / physics_dt));
+    delay_s_ =
+        std::min(static_cast<double>(std::lround(delay_s / physics_dt)), period_steps) * physics_dt;
+    rest_s_ = (period_steps * physics_dt) - delay_s_;
     trajectory_.push_back(world_.planarPose());
     samples_.push_back(sampleOf(world_));
   }
   PlantKind kind() const override { return PlantKind::kBullet; }
   void step(const Twist& command) override {
+    if (delay_s_ > 0.0) world_.drive(velocity_, delay_s_);
     velocity_ = model_.limit(command, velocity_, dt_);
-    world_.drive(velocity_, dt_);
+    world_.drive(velocity_, delay_s_ > 0.0 ? rest_s_ : dt_);
     trajectory_.push_back(world_.planarPose());
     samples_.push_back(sampleOf(world_));
   }
@@ -84,6 +94,7 @@ class BulletPlant final : public Plant {
   BulletWorld world_;
   DiffDriveModel model_;
   double dt_;
+  double delay_s_ = 0.0, rest_s_ = 0.0;  ///< the period split at the command delay
   Twist velocity_;
   Path trajectory_;
   std::vector<PoseSample3> samples_;
@@ -101,11 +112,13 @@ PlantKind parsePlantKind(const std::string& text, const std::string& source,
 }
 
 std::unique_ptr<Plant> makePlant(PlantKind kind, const PlantWorld& world,
-                                 const DiffDriveLimits& limits, const Pose2& start, double dt) {
-  if (kind == PlantKind::kKinematic) return std::make_unique<KinematicPlant>(limits, start, dt);
+                                 const DiffDriveLimits& limits, const Pose2& start, double dt,
+                                 double command_delay_s) {
+  if (kind == PlantKind::kKinematic)
+    return std::make_unique<KinematicPlant>(limits, start, dt, command_delay_s);
   TERRANAV_REQUIRE(world.map && world.robot, "bullet plant", "world", "needs a map and a robot",
                    "");
-  return std::make_unique<BulletPlant>(world, limits, start, dt);
+  return std::make_unique<BulletPlant>(world, limits, start, dt, command_delay_s);
 }
 
 }  // namespace terranav

@@ -6,10 +6,13 @@
 
 namespace terranav {
 
-KinematicSimulator::KinematicSimulator(const DiffDriveModel& model, const Pose2& start, double dt)
-    : model_(model), dt_(dt), pose_(start) {
+KinematicSimulator::KinematicSimulator(const DiffDriveModel& model, const Pose2& start, double dt,
+                                       double command_delay_s)
+    : model_(model), dt_(dt), command_delay_s_(command_delay_s), pose_(start) {
   TERRANAV_REQUIRE(std::isfinite(dt) && dt > 0.0, "kinematic simulator", "dt", "must be positive",
                    toText(dt));
+  TERRANAV_REQUIRE(command_delay_s >= 0.0 && command_delay_s < dt, "kinematic simulator",
+                   "command_delay_s", "must be in [0, dt)", toText(command_delay_s));
   TERRANAV_REQUIRE(std::isfinite(start.x) && std::isfinite(start.y) && std::isfinite(start.yaw),
                    "kinematic simulator", "start", "must be finite",
                    toText(start.x) + " " + toText(start.y) + " " + toText(start.yaw));
@@ -18,8 +21,9 @@ KinematicSimulator::KinematicSimulator(const DiffDriveModel& model, const Pose2&
 }
 
 void KinematicSimulator::step(const Twist& command) {
+  if (command_delay_s_ > 0.0) pose_ = DiffDriveModel::step(pose_, velocity_, command_delay_s_);
   velocity_ = model_.limit(command, velocity_, dt_);
-  pose_ = DiffDriveModel::step(pose_, velocity_, dt_);
+  pose_ = DiffDriveModel::step(pose_, velocity_, dt_ - command_delay_s_);
   trajectory_.push_back(pose_);
 }
 

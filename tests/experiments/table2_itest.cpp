@@ -129,6 +129,22 @@ TEST(Table2, RejectsUnknownMethodsAndReferences) {
   o = quickOptions("x");
   o.seeds = 0;
   EXPECT_THROW(o.validate(), InputError);
+  for (const char* bad : {"0.1", "-0.01", "nan", "slow"}) {
+    o = quickOptions("x");
+    o.command_delay = bad;
+    EXPECT_THROW(o.validate(), InputError) << bad;
+  }
+}
+
+TEST(Table2, ThePaperDelaysAreItsStepTimes) {
+  Table2Options o = quickOptions("x");
+  EXPECT_EQ(table2CommandDelay(o, "mppi_st"), 0.0);
+  o.command_delay = "paper";
+  EXPECT_EQ(table2CommandDelay(o, "mppi_sr"), 0.021);
+  EXPECT_EQ(table2CommandDelay(o, "mppi_st"), 0.090);
+  EXPECT_EQ(table2CommandDelay(o, "dwa"), 0.0);
+  o.command_delay = "0.05";
+  EXPECT_EQ(table2CommandDelay(o, "dwa"), 0.05);
 }
 
 }  // namespace

@@ -309,6 +309,9 @@ TEST(NavigationLoop, RejectsBadOptionsAndGoalsByName) {
   o = NavigationOptions{};
   o.time_limit_s = std::nan("");
   EXPECT_THROW(o.validate(), InputError);
+  o = NavigationOptions{};
+  o.command_delay_s = o.control_dt_s;  // a command that never acts within its period
+  EXPECT_THROW(o.validate(), InputError);
   const ElevationMap truth = wallMap(false);
   try {
     runLoop(truth, {0.5, 2.0, 0.0}, {{50.0, 2.0, 0.0}}, "thetastar", 1);

@@ -32,6 +32,26 @@ TEST(KinematicSimulator, CommandsAreLimitedAndRecorded) {
   EXPECT_THROW(KinematicSimulator(model, {}, 0.0), InputError);
 }
 
+TEST(KinematicSimulator, ACommandDelayKeepsThePreviousCommandInForce) {
+  const DiffDriveModel model;
+  KinematicSimulator now(model, {0.0, 0.0, 0.0});
+  KinematicSimulator late(model, {0.0, 0.0, 0.0}, 0.1, 0.04);
+  const double expected_now[] = {0.01, 0.02, 0.02};
+  // From rest the first 0.04 s stand still; the stop acts 0.04 s late: the same distance, later.
+  const double expected_late[] = {0.1 * 0.06, 0.1 * 0.06 + 0.1 * 0.1, 0.02};
+  const Twist commands[] = {{0.1, 0.0}, {0.1, 0.0}, {0.0, 0.0}};
+  for (int i = 0; i < 3; ++i) {
+    now.step(commands[i]);
+    late.step(commands[i]);
+    EXPECT_NEAR(now.pose().x, expected_now[i], 1e-12) << "step " << i;
+    EXPECT_NEAR(late.pose().x, expected_late[i], 1e-12) << "step " << i;
+    EXPECT_EQ(late.velocity().v, now.velocity().v);  // the command the period ends with
+  }
+  EXPECT_EQ(late.steps(), 3);
+  for (const double bad : {-0.01, 0.1, std::nan("")})
+    EXPECT_THROW(KinematicSimulator(model, {}, 0.1, bad), InputError) << bad;
+}
+
 TEST(KinematicSimulator, BatchRolloutMatchesTheSingleStep) {
   const DiffDriveModel model;
   RolloutBatch b;

@@ -33,7 +33,8 @@ struct NavigationRunOptions {
   bool start_yaw_given = false;    ///< else the start faces the goal
   Pose2 start, goal;
   std::uint64_t seed = 1;
-  double time_limit_s = 0.0;  ///< 0: automatic
+  double time_limit_s = 0.0;     ///< 0: automatic
+  double command_delay_s = 0.0;  ///< NavigationOptions::command_delay_s
   /// The planner's extra cost per metre through unseen cells (NavigationOptions)
   double unseen_cost_per_m = NavigationOptions{}.unseen_cost_per_m;
   std::string output;      ///< figure; empty: navigate_<name>_<task N|route>.png

@@ -37,6 +37,10 @@ struct Table2Options {
   std::uint64_t seed = 1;           ///< base seed; run k uses deriveSeed(seed, k)
   std::string plant = "kinematic";  ///< kinematic or bullet
   double time_limit_s = 400.0;      ///< simulated seconds per run
+  /// How long each command takes to reach the plant (NavigationOptions::command_delay_s):
+  /// "none", "paper" (each MPPI method's step time in the paper, 21 and 90 ms; DWA, whose step
+  /// time the paper does not give, none) or seconds in [0, 0.1) for every method.
+  std::string command_delay = "none";
   bool resume = true;
   RunInfo run_info;
 
@@ -46,6 +50,9 @@ struct Table2Options {
 
 /// Method ids: mppi_sr, mppi_st, dwa.
 std::vector<std::string> table2MethodIds();
+
+/// The command delay a method runs with under Table2Options::command_delay, in seconds.
+double table2CommandDelay(const Table2Options& options, const std::string& method);
 
 /// What the run did.
 struct Table2Summary {

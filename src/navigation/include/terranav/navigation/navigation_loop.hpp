@@ -54,7 +54,10 @@ struct LiveMappingOptions {
 
 /// Loop settings; the defaults are the paper's rates and goal tolerance.
 struct NavigationOptions {
-  double control_dt_s = 0.1;          ///< MPPI at 10 Hz
+  double control_dt_s = 0.1;  ///< MPPI at 10 Hz
+  /// Each command takes effect this long after the pose it was computed from, the previous one
+  /// in force until then: a controller whose step takes this long on the robot. In [0, dt).
+  double command_delay_s = 0.0;
   int control_steps_per_update = 10;  ///< mapping and planning every second
   double goal_tolerance_m = 0.15;     ///< a waypoint counts as reached within this
   double time_limit_s = 0.0;          ///< 0: 5 x the waypoints' polyline at top speed, + 60 s

@@ -2,8 +2,9 @@
 // The plant a controller drives: the kinematic unicycle of the authors' protocol, or the
 // four-wheel robot in Bullet (a fresh world per plant). Both clamp each command to the robot's
 // velocity and acceleration limits with the shared DiffDriveModel and apply it for one control
-// period; only the physics after that differs. The Bullet plant also records the executed 3D
-// trajectory and the physical events (sim_events.hpp).
+// period, after an optional command delay (the time a controller's step takes on a real robot,
+// while the previous command stays in force); only the physics after that differs. The Bullet plant
+// also records the executed 3D trajectory and the physical events (sim_events.hpp).
 
 #include <memory>
 #include <string>
@@ -71,9 +72,11 @@ struct PlantWorld {
   const EventThresholds* events = nullptr;    ///< event rules; null: the defaults
 };
 
-/// A plant of the given kind at `start`, stepped every dt seconds. Throws InputError for a
-/// start the Bullet world rejects (off the map, unknown cell).
+/// A plant of the given kind at `start`, stepped every dt seconds; each command takes effect
+/// command_delay_s (in [0, dt)) into its period. Throws InputError for a start the Bullet world
+/// rejects (off the map, unknown cell) and for a delay outside [0, dt).
 std::unique_ptr<Plant> makePlant(PlantKind kind, const PlantWorld& world,
-                                 const DiffDriveLimits& limits, const Pose2& start, double dt);
+                                 const DiffDriveLimits& limits, const Pose2& start, double dt,
+                                 double command_delay_s = 0.0);
 
 }  // namespace terranav

@@ -1,7 +1,8 @@
 #pragma once
 // Kinematic simulator of the authors' MPPI experiments: the unicycle of DiffDriveModel at a
-// fixed step (0.1 s), commands clamped to the model's limits, every pose recorded. Also the
-// stuck detector that tells a local minimum from a plain timeout.
+// fixed step (0.1 s), commands clamped to the model's limits, every pose recorded; optionally a
+// command delay, as a controller whose step takes that long. Also the stuck detector that tells
+// a local minimum from a plain timeout.
 
 #include "terranav/core/pose.hpp"
 #include "terranav/robot/diff_drive.hpp"
@@ -11,10 +12,13 @@ namespace terranav {
 /// Integrates commands with the shared diff-drive model and records the trajectory.
 class KinematicSimulator {
  public:
-  /// Starts at `start` at rest (copies the model); dt must be positive (InputError otherwise).
-  KinematicSimulator(const DiffDriveModel& model, const Pose2& start, double dt = 0.1);
+  /// Starts at `start` at rest (copies the model); dt must be positive and the command delay in
+  /// [0, dt) (InputError otherwise).
+  KinematicSimulator(const DiffDriveModel& model, const Pose2& start, double dt = 0.1,
+                     double command_delay_s = 0.0);
 
-  /// Applies one command for dt (clamped to the velocity and acceleration limits).
+  /// Applies one command (clamped to the velocity and acceleration limits) for dt; with a command
+  /// delay, the previous command stays in force for the delay and the new one for the rest.
   void step(const Twist& command);
   const Pose2& pose() const { return pose_; }
   const Twist& velocity() const { return velocity_; }
@@ -27,6 +31,7 @@ class KinematicSimulator {
  private:
   DiffDriveModel model_;
   double dt_;
+  double command_delay_s_;
   Pose2 pose_;
   Twist velocity_;
   Path trajectory_;
