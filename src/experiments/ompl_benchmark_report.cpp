@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <map>
@@ -12,6 +11,7 @@
 
 #include "terranav/core/atomic_file.hpp"
 #include "terranav/core/error.hpp"
+#include "terranav/core/text_io.hpp"
 #include "terranav/experiments/child_process.hpp"
 #include "terranav/viz/bar_chart.hpp"
 #include "terranav/viz/map_figure.hpp"
@@ -35,12 +35,9 @@ std::optional<BenchmarkRun> parseTsv(const std::string& line) {
   std::istringstream in(line);
   for (std::string field; std::getline(in, field, '\t');) f.push_back(field);
   if (f.size() != 13) return std::nullopt;
-  // strtod rather than io::parseNumber: "inf" (clearance on a map without obstacles) and "nan"
-  // (no first solution) are both values here.
+  // "inf" (clearance on a map without obstacles) and "nan" (no first solution) are values here.
   const auto number = [](const std::string& text, double& value) {
-    char* end = nullptr;
-    value = std::strtod(text.c_str(), &end);
-    return !text.empty() && *end == '\0';
+    return io::parseNumber(text, value, true, true);
   };
   BenchmarkRun r;
   r.map = f[0];

@@ -8,6 +8,7 @@
 
 #include "terranav/core/checked.hpp"
 #include "terranav/core/error.hpp"
+#include "terranav/core/text_io.hpp"
 #include "terranav/core/yaml_config.hpp"
 #include "terranav/experiments/child_process.hpp"
 #include "terranav/experiments/input.hpp"
@@ -34,21 +35,33 @@ std::string serialize(const PlanResult& r) {
 
 PlanResult deserialize(const std::string& text, const std::string& planner) {
   std::istringstream in(text);
+  // Reals may be infinite (the clearance on a map without untraversable cells) or NaN, which
+  // operator>> does not read back.
+  bool ok = true;
+  const auto real = [&](double& value) {
+    std::string token;
+    ok = ok && (in >> token) && io::parseNumber(token, value, true, true);
+  };
   PlanResult r;
   r.planner = planner;
   int status = 0, fault = 0;
   std::size_t poses = 0;
-  in >> status >> r.time_s >> r.metrics.valid >> fault >> r.metrics.length_m >> r.metrics.cost >>
-      r.metrics.min_clearance_m >> r.metrics.max_slope_rad >> r.start.x >> r.start.y >>
-      r.start.yaw >> r.goal.x >> r.goal.y >> r.goal.yaw >> poses;
+  in >> status;
+  real(r.time_s);
+  in >> r.metrics.valid >> fault;
+  for (double* v :
+       {&r.metrics.length_m, &r.metrics.cost, &r.metrics.min_clearance_m, &r.metrics.max_slope_rad,
+        &r.start.x, &r.start.y, &r.start.yaw, &r.goal.x, &r.goal.y, &r.goal.yaw})
+    real(*v);
+  in >> poses;
   r.status = static_cast<PlanStatus>(status);
   r.metrics.first_fault = static_cast<PoseFault>(fault);
-  for (std::size_t i = 0; i < poses; ++i) {
+  for (std::size_t i = 0; ok && in && i < poses; ++i) {
     Pose2 p;
-    in >> p.x >> p.y >> p.yaw;
+    real(p.x), real(p.y), real(p.yaw);
     r.path.push_back(p);
   }
-  if (!in) throw RunFailure("plan: the planning process returned an unreadable result");
+  if (!ok || !in) throw RunFailure("plan: the planning process returned an unreadable result");
   return r;
 }
 

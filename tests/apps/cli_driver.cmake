@@ -369,6 +369,18 @@ elseif(CASE STREQUAL "plan")
     message(FATAL_ERROR "path.csv has ${n} lines; a detour needs at least 4")
   endif()
   expect_png("${WORK_DIR}/path.png" 5000)
+  # Flat ground has no untraversable cell: the path's clearance is infinite, and the result
+  # still travels back from the planning process.
+  file(WRITE "${WORK_DIR}/flat.yaml" "terrain:
+  size: [4.0, 3.0]
+  origin: [0.0, 0.0]
+  resolution: 0.05
+  primitives: []
+")
+  foreach(planner thetastar rrtstar)
+    run(0 plan flat.yaml --planner ${planner} --start 0.5,1.5 --goal 3.5,1.5 --time-limit 0.2)
+    expect_out("status solved" "clearance inf")
+  endforeach()
   run(2 plan block.yaml --start 9.0,1.5 --goal 3.5,1.5)
   expect_one_error_line("block.yaml" "--start" "9,1.5")
   run(2 plan block.yaml --start 0.5,1.5 --goal 2.0,1.5)

@@ -7,6 +7,7 @@
 #include "terranav/core/grid_geometry.hpp"
 #include "terranav/core/pose.hpp"
 #include "terranav/core/random.hpp"
+#include "terranav/core/text_io.hpp"
 #include "terranav/core/yaml_config.hpp"
 
 namespace terranav {
@@ -58,6 +59,22 @@ TEST(RandomEngine, SameSeedSameStreamAndNormalMoments) {
   EXPECT_NEAR(draws.mean(), 0.0, 0.01);
   EXPECT_NEAR(std::sqrt((draws - draws.mean()).square().mean()), 1.0, 0.01);
   EXPECT_NE(deriveSeed(1, 0), deriveSeed(1, 1));
+}
+
+TEST(TextIo, ParseNumberTakesInfinityAndNanOnlyWhenAsked) {
+  double v = 0.0;
+  EXPECT_FALSE(io::parseNumber("inf", v));
+  EXPECT_FALSE(io::parseNumber("nan", v));
+  EXPECT_TRUE(io::parseNumber("nan", v, true));
+  EXPECT_TRUE(std::isnan(v));
+  EXPECT_FALSE(io::parseNumber("inf", v, true));
+  EXPECT_TRUE(io::parseNumber("inf", v, false, true));
+  EXPECT_EQ(v, INFINITY);
+  EXPECT_TRUE(io::parseNumber("-inf", v, false, true));
+  EXPECT_EQ(v, -INFINITY);
+  EXPECT_TRUE(io::parseNumber("+2.5", v));
+  EXPECT_EQ(v, 2.5);
+  EXPECT_FALSE(io::parseNumber("2.5 ", v));
 }
 
 TEST(ConfigNode, UnknownKeyListsValidKeys) {

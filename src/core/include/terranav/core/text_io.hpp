@@ -25,16 +25,18 @@ inline std::vector<std::string_view> splitWhitespace(std::string_view text) {
   return out;
 }
 
-/// Parses the whole token as a number (from_chars: no locale). Infinity is rejected; NaN text
-/// ("nan", "NaN") is accepted only when allow_nan is set. A leading '+' is accepted.
+/// Parses the whole token as a number (from_chars: no locale). Infinity ("inf", "-inf") is
+/// accepted only when allow_infinite is set, NaN text ("nan", "NaN") only when allow_nan is.
+/// A leading '+' is accepted.
 template <typename T>
-bool parseNumber(std::string_view token, T& value, bool allow_nan = false) {
+bool parseNumber(std::string_view token, T& value, bool allow_nan = false,
+                 bool allow_infinite = false) {
   if (!token.empty() && token.front() == '+') token.remove_prefix(1);
   if (token.empty()) return false;
   const char* end = token.data() + token.size();
   const auto result = std::from_chars(token.data(), end, value);
   if (result.ec != std::errc() || result.ptr != end) return false;
-  if (std::isinf(value)) return false;
+  if (std::isinf(value) && !allow_infinite) return false;
   if (std::isnan(value) && !allow_nan) return false;
   return true;
 }
