@@ -254,12 +254,25 @@ std::string runsCsv(const std::vector<RunRecord>& runs) {
   return csv.str();
 }
 
+// The options after --output that make the same runs again.
+std::string reproduceOptions(const Table2Options& o) {
+  std::ostringstream s;
+  if (!o.methods.empty()) s << " --methods " << io::joined(o.methods, " ");
+  if (!o.references.empty()) s << " --references " << io::joined(o.references, " ");
+  s << " --seeds " << o.seeds << " --plant " << o.plant;
+  if (o.seed != Table2Options{}.seed) s << " --seed " << o.seed;
+  if (o.time_limit_s != Table2Options{}.time_limit_s)
+    s << " --time-limit " << io::doubleText(o.time_limit_s);
+  if (o.command_delay != "none") s << " --command-delay " << o.command_delay;
+  return s.str();
+}
+
 // The delay each method ran with, as the table's header states it.
 std::string commandDelayText(const Table2Options& o) {
   if (o.command_delay == "none") return "none (each command acts from the pose it was computed at)";
   std::ostringstream s;
   const char* separator = "";
-  for (const std::string& m : table2MethodIds()) {
+  for (const std::string& m : o.methods.empty() ? table2MethodIds() : o.methods) {
     s << separator << label(m, "route").substr(0, label(m, "route").find(',')) << " "
       << 1e3 * table2CommandDelay(o, m) << " ms";
     separator = ", ";
@@ -341,8 +354,7 @@ std::string writeReport(const Table2Options& o, const Scenario& scenario,
          << "\nMade by `terranav bench table2` (`src/experiments/table2.cpp`); to reproduce, "
             "from the repository root after `cmake --preset release && cmake --build --preset "
             "release`:\n\n```\nbuild/release/src/apps/terranav bench table2 --output "
-         << o.output_dir << " --seeds " << o.seeds << " --plant " << o.plant
-         << (o.command_delay == "none" ? "" : " --command-delay " + o.command_delay)
+         << o.output_dir << reproduceOptions(o)
          << "\n```\n\nFiles: `table2.md` (the paper's outcomes, reproduced or not, and the "
             "numbers with 95 % intervals beside the paper's), `runs.csv` (every run), "
             "`table2_route.png` and `table2_global.png` (the first seed's trajectory of each "

@@ -43,6 +43,12 @@ TEST(Table2, WritesTheTablesAndResumes) {
     EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
   EXPECT_NE(first.markdown.find("DWA stops at a brick"), std::string::npos);
   EXPECT_NE(first.markdown.find("26.2 m / 114 s / 21 ms"), std::string::npos) << first.markdown;
+  // The README's command makes the same runs: the options given are in it.
+  const std::string readme = readFile(dir + "/README.md");
+  EXPECT_NE(readme.find("--methods dwa --references route --seeds 1 --plant kinematic "
+                        "--time-limit 20\n"),
+            std::string::npos)
+      << readme;
   const std::string csv = readFile(dir + "/runs.csv");
   std::ostringstream again;
   const Table2Summary second = runTable2(quickOptions(dir), again);
