@@ -200,6 +200,10 @@ class Loop {
   NavigationResult result_;
   Path global_path_;
   std::unique_ptr<TerrainPlanningContext> terrain_;  // liveTerrain(), reset at each update
+  // Progress along a global path: the net advance along each path while it stands (a replan
+  // that finds the way longer or shorter is neither), fed to stuck_.
+  double advanced_m_ = 0.0;
+  double last_to_go_ = NAN;  // NaN: the path has just been replaced
   int waypoint_ = 0;
   int blocked_run_ = 0;
   int backup_steps_left_ = 0;
@@ -285,10 +289,14 @@ void Loop::plan(NavigationUpdate& update, const ElevationMap& live) {
   update.plan = r.status;
   if (isSolved(r.status) && r.path.size() >= 2) {
     global_path_ = r.path;
+    last_to_go_ = NAN;
     ++result_.replans;
   } else {
     ++result_.plan_failures;
-    if (global_path_.empty()) global_path_ = {pose, target()};  // nothing better yet
+    if (global_path_.empty()) {
+      global_path_ = {pose, target()};  // nothing better yet
+      last_to_go_ = NAN;
+    }
   }
   update.planning_s = std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -365,14 +373,20 @@ std::optional<NavigationStatus> Loop::controlStep() {
     ++waypoint_;
     replan_now_ = true;
     stuck_ = StuckDetector(options_.stuck_window_steps, options_.stuck_min_progress_m);
+    advanced_m_ = 0.0;
     global_path_.clear();
     return std::nullopt;
   }
-  // Progress: along the global path when there is one (a detour may lead away from the target).
-  const double to_go = options_.planner == "route"
-                           ? to_target
-                           : pathLength(pathAhead(global_path_, plant_->pose(), INFINITY));
-  if (stuck_.update(to_go)) return NavigationStatus::kStuck;
+  // Progress: along the global path when there is one (a detour may lead away from the target),
+  // counted within each path, so that the ground a replan reveals is not lost progress.
+  if (options_.planner == "route") {
+    if (stuck_.update(to_target)) return NavigationStatus::kStuck;
+    return std::nullopt;
+  }
+  const double to_go = pathLength(pathAhead(global_path_, plant_->pose(), INFINITY));
+  if (std::isfinite(last_to_go_)) advanced_m_ += last_to_go_ - to_go;
+  last_to_go_ = to_go;
+  if (stuck_.update(-advanced_m_)) return NavigationStatus::kStuck;
   return std::nullopt;
 }
 

@@ -60,10 +60,10 @@ struct LoopRun {
 
 LoopRun runLoop(const ElevationMap& truth, const Pose2& start, const Path& waypoints,
                 const std::string& planner, std::uint64_t seed, bool dwa = false,
-                const std::string& mppi_preset = "terranav_sr") {
+                const std::string& mppi_preset = "terranav_sr",
+                NavigationOptions options = NavigationOptions{}) {
   const ControllerSetup setup = setupOf(dwa ? "authors_st" : mppi_preset, RobotParams{});
   const NavigationWorld world = worldOf(truth, setup);
-  NavigationOptions options;
   options.planner = planner;
   options.seed = seed;
   options.time_limit_s = 120.0;
@@ -102,6 +102,19 @@ TEST(NavigationLoop, GoesRoundAWallTheFirstMapDidNotShow) {
   EXPECT_FALSE(r.updates.empty());
   // The live map grew while the robot drove.
   EXPECT_GT(r.updates.back().known_share, r.updates.front().known_share);
+}
+
+// Each replan that reveals the wall makes the way to the goal longer; the robot keeps advancing
+// along each new path, which is progress. With an 8 s window this run ended stuck while progress
+// was the best remaining distance so far (every longer path lost ground).
+TEST(NavigationLoop, ProgressCountsAlongEachPathWhileItStands) {
+  const ElevationMap truth = wallMap(true);
+  NavigationOptions options;
+  options.stuck_window_steps = 80;
+  const NavigationResult r = runLoop(truth, {0.5, 2.0, 0.0}, {{8.0, 2.0, 0.0}}, "thetastar", 3,
+                                     false, "terranav_sr", options)
+                                 .result;
+  EXPECT_EQ(r.status, NavigationStatus::kReached) << toString(r.status);
 }
 
 // The way from one side of a 0.3 m wall to the other turns round its end, 2.5 m up a 5 m wide

@@ -77,7 +77,10 @@ struct NavigationOptions {
   /// this much cheaper. 0 plans through unknown ground as if it were known and flat.
   double unseen_cost_per_m = 2.0;
   double reference_length_m = 3.0;  ///< the part of the path ahead handed to the controller
-  int stuck_window_steps = 300;     ///< no progress of stuck_min_progress_m within this: stuck
+  /// No progress of stuck_min_progress_m within this many steps: stuck. Progress is the net
+  /// advance along the global path, each path counted while it stands (the distance to the
+  /// waypoint in route mode).
+  int stuck_window_steps = 300;
   double stuck_min_progress_m = 0.1;
   int blocked_steps_to_abort = 30;  ///< consecutive blocked control steps that end the run
   /// Recovery (as Nav2's BackUp behaviour): after this many consecutive blocked steps the robot
