@@ -4,7 +4,7 @@
 # the robot's (scenarios/robots/), not the controller's.
 # The terrain terms keep the default reading of a live map's unknown cells: a footprint that
 # reaches one is a collision, since unseen ground may hide a drop. On terrain where walls hide
-# the ground, not drops, `unknown_cells: traversable` on slope and roughness reaches far more
+# the ground, not drops, `unknown_cells: traversable` on slope and roughness reaches more
 # goals (README, "Fresh terrain").
 name: terranav_sr
 description: "Tuned MPPI, Slope-Roughness cost"
