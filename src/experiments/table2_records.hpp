@@ -55,6 +55,8 @@ void detectEvents(const WorldFeatures& features, RunRecord& r);
 /// not reproduced (none).
 std::string outcomeVerdict(int holds, int runs);
 
+/// Display name of a method: "MPPI-SR", "MPPI-ST" or "DWA".
+std::string methodName(const std::string& method);
 /// Display name of a method and reference, e.g. "MPPI-SR, route line".
 std::string label(const std::string& method, const std::string& reference);
 

@@ -71,9 +71,12 @@ std::string outcomeVerdict(int holds, int runs) {
   return holds == 0 ? "**not reproduced**" : "partly";
 }
 
+std::string methodName(const std::string& method) {
+  return method == "mppi_sr" ? "MPPI-SR" : method == "mppi_st" ? "MPPI-ST" : "DWA";
+}
+
 std::string label(const std::string& method, const std::string& reference) {
-  const std::string m = method == "mppi_sr" ? "MPPI-SR" : method == "mppi_st" ? "MPPI-ST" : "DWA";
-  return m + (reference == "route" ? ", route line" : ", global path");
+  return methodName(method) + (reference == "route" ? ", route line" : ", global path");
 }
 
 std::string RunRecord::serialise() const {
@@ -195,9 +198,8 @@ std::string claimsTable(const std::vector<RunRecord>& runs, const std::string& r
       int km = 0;
       for (const RunRecord* r : rs) km += c.holds(*r) ? 1 : 0;
       if (rs.empty()) continue;
-      per += (per.empty() ? "" : ", ") +
-             label(m, reference).substr(0, label(m, reference).find(',')) + " " +
-             std::to_string(km) + "/" + std::to_string(rs.size());
+      per += (per.empty() ? "" : ", ") + methodName(m) + " " + std::to_string(km) + "/" +
+             std::to_string(rs.size());
       n += static_cast<int>(rs.size());
       k += km;
     }
@@ -221,7 +223,7 @@ std::string numbersTable(const std::vector<RunRecord>& runs, const std::vector<s
       const std::string paper = m == "mppi_sr"   ? "26.2 m / 114 s / 21 ms"
                                 : m == "mppi_st" ? "25.9 m / 119 s / 90 ms"
                                                  : "stopped at a brick";
-      md << "| " << label(m, ref).substr(0, label(m, ref).find(',')) << " | "
+      md << "| " << methodName(m) << " | "
          << (ref == "route" ? "route line (paper)" : "Theta* on the live map") << " | "
          << withInterval(wilsonInterval(done, static_cast<int>(rs.size())), 2) << " | "
          << withInterval(meanOf(rs, [](const RunRecord& r) { return r.waypoints_reached; }), 1)
@@ -273,8 +275,7 @@ std::string commandDelayText(const Table2Options& o) {
   std::ostringstream s;
   const char* separator = "";
   for (const std::string& m : o.methods.empty() ? table2MethodIds() : o.methods) {
-    s << separator << label(m, "route").substr(0, label(m, "route").find(',')) << " "
-      << 1e3 * table2CommandDelay(o, m) << " ms";
+    s << separator << methodName(m) << " " << 1e3 * table2CommandDelay(o, m) << " ms";
     separator = ", ";
   }
   s << (o.command_delay == "paper" ? " (the paper's step times; it gives none for DWA)" : "")
@@ -305,8 +306,7 @@ void writeFigure(const Scenario& scenario, const std::vector<RunRecord>& runs,
         line.colour = viz::categoricalColour(colour++);
         line.width_px = 2.0;
         figure.drawPath(r->trajectory, line);
-        figure.addLegendEntry(
-            label(m, reference).substr(0, label(m, reference).find(',')) + ": " + r->status, line);
+        figure.addLegendEntry(methodName(m) + ": " + r->status, line);
       }
   figure.writePng(png);
 }

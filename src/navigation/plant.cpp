@@ -49,13 +49,16 @@ PoseSample3 sampleOf(const BulletWorld& world) {
   return s;
 }
 
+BulletRobotParams bulletParams(const PlantWorld& w) {
+  return w.bullet ? *w.bullet : BulletRobotParams{};
+}
+
 class BulletPlant final : public Plant {
  public:
   BulletPlant(const PlantWorld& w, const DiffDriveLimits& limits, const Pose2& start, double dt,
               double delay_s)
       : world_(*w.map, w.solids ? *w.solids : std::vector<SolidBox>{}, *w.robot, start,
-               w.bullet ? *w.bullet : BulletRobotParams{},
-               w.events ? *w.events : EventThresholds{}),
+               bulletParams(w), w.events ? *w.events : EventThresholds{}),
         model_(limits),
         dt_(dt) {
     TERRANAV_REQUIRE(std::isfinite(dt) && dt > 0.0, "bullet plant", "dt", "must be positive",
@@ -63,11 +66,11 @@ class BulletPlant final : public Plant {
     TERRANAV_REQUIRE(delay_s >= 0.0 && delay_s < dt, "bullet plant", "command_delay_s",
                      "must be in [0, dt)", toText(delay_s));
     // The split falls on whole physics steps, so a period keeps its number of steps.
-    const double physics_dt = (w.bullet ? *w.bullet : BulletRobotParams{}).time_step_s;
+    const double physics_dt = bulletParams(w).time_step_s;
     const double period_steps = static_cast<double>(std::lround(dt / physics_dt));
     delay_s_ =
         std::min(static_cast<double>(std::lround(delay_s / physics_dt)), period_steps) * physics_dt;
-    rest_s_ = (period_steps * physics_dt) - delay_s_;
+    rest_s_ = delay_s_ > 0.0 ? period_steps * physics_dt - delay_s_ : dt;
     trajectory_.push_back(world_.planarPose());
     samples_.push_back(sampleOf(world_));
   }
@@ -75,7 +78,7 @@ class BulletPlant final : public Plant {
   void step(const Twist& command) override {
     if (delay_s_ > 0.0) world_.drive(velocity_, delay_s_);
     velocity_ = model_.limit(command, velocity_, dt_);
-    world_.drive(velocity_, delay_s_ > 0.0 ? rest_s_ : dt_);
+    world_.drive(velocity_, rest_s_);
     trajectory_.push_back(world_.planarPose());
     samples_.push_back(sampleOf(world_));
   }
@@ -94,7 +97,8 @@ class BulletPlant final : public Plant {
   BulletWorld world_;
   DiffDriveModel model_;
   double dt_;
-  double delay_s_ = 0.0, rest_s_ = 0.0;  ///< the period split at the command delay
+  double delay_s_ = 0.0,
+         rest_s_ = 0.0;  ///< the period split at the command delay (rest = dt without one)
   Twist velocity_;
   Path trajectory_;
   std::vector<PoseSample3> samples_;
