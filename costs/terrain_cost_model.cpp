@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "terranav/core/error.hpp"
+#include "terranav/terrain/footprint_disk.hpp"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -100,6 +101,7 @@ TerrainCostModel::TerrainCostModel(const ElevationMap& map, const TerrainLayers&
   size_y_f_ = static_cast<float>(g.size_y);
   size_x_ = g.size_x;
   off_map_index_ = static_cast<std::int32_t>(g.cellCount());
+  footprint_reach_ = diskReach(params_.footprint_radius_m / g.resolution);
   buildTable();
 }
 
@@ -181,7 +183,7 @@ TerrainState TerrainCostModel::evaluate(int ix, int iy, double x, double y,
   TerrainState s;
   s.inputs = in;
   s.known = map_.isKnown(ix, iy);
-  s.collision = !s.known;
+  s.collision = !s.known || !diskOnGrid(map_.geometry(), ix, iy, footprint_reach_);
   s.value_count = static_cast<int>(terrain_terms_.size());
   for (std::size_t j = 0; j < terrain_terms_.size(); ++j) {
     const CostTermModel& term = *terrain_terms_[j];

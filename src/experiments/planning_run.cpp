@@ -126,7 +126,7 @@ void requireUsableEnds(const PlanningRunOptions& o, const PlanRequest& request,
   const Pose2& pose = start ? request.start : request.goal;
   throwInputError(o.input, o.task_id >= 0 ? "--task" : (start ? "--start" : "--goal"),
                   std::string(start ? "start" : "goal") +
-                      " is off the map or not a valid pose for the robot (footprint unknown, "
+                      " is not a valid pose for the robot (footprint off the map, unknown, "
                       "untraversable or too steep)",
                   toText(pose.x) + "," + toText(pose.y));
 }

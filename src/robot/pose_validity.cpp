@@ -62,6 +62,7 @@ PoseValidity::PoseValidity(const ElevationMap& map, const TerrainLayers& layers,
   // Squared distances between cell centres are whole numbers of cells^2; the slack absorbs the
   // float rounding of the distance layer.
   const double r2_cells = diskSquaredLimit(robot_.footprint_radius_m / res) + 1e-3;
+  const int reach = diskReach(robot_.footprint_radius_m / res);
 
   // Support-plane gradient by central differences over +-k cells (one-sided at the border).
   const int k = std::max(1, static_cast<int>(std::lround(robot_.footprint_radius_m / res)));
@@ -82,7 +83,9 @@ PoseValidity::PoseValidity(const ElevationMap& map, const TerrainLayers& layers,
     for (int ix = 0; ix < nx; ++ix) {
       PoseFault f = PoseFault::kNone;
       const float slope = layers.slope_rad(ix, iy), rough = layers.roughness_m(ix, iy);
-      if (!allow && !map.isKnown(ix, iy))
+      if (!diskOnGrid(map.geometry(), ix, iy, reach))
+        f = PoseFault::kOffMap;
+      else if (!allow && !map.isKnown(ix, iy))
         f = PoseFault::kUnknown;
       else if (std::pow(blocked_distance(ix, iy) / res, 2) <= r2_cells)
         f = PoseFault::kUntraversable;

@@ -26,6 +26,8 @@ std::vector<int> diskHalfWidths(double radius_cells, int cap) {
   return half;
 }
 
+int diskReach(double radius_cells) { return floorSqrt(diskSquaredLimit(radius_cells), INT_MAX); }
+
 std::vector<CellIndex> diskCellOffsets(double radius_cells) {
   const std::vector<int> half = diskHalfWidths(radius_cells);
   const int r = static_cast<int>(half.size()) - 1;

@@ -111,21 +111,21 @@ TEST(CostTerms, BatchAndPerTrajectoryEvaluationAgree) {
 
 TEST(CostTerms, SumAndMaxAggregationOfSlope) {
   const Fixture f;
-  // A straight run along x over cells ix = 2..6: slopes 0.02 .. 0.06 rad.
+  // A straight run along x over cells ix = 8..12: slopes 0.08 .. 0.12 rad.
   std::vector<Pose2> states;
   std::vector<Twist> controls;
-  for (int ix = 2; ix <= 6; ++ix) {
+  for (int ix = 8; ix <= 12; ++ix) {
     states.push_back({(ix + 0.5) * 0.05, 1.0, 0.0});
     controls.push_back({0.5, 0.0});
   }
   const Path reference{{0.0, 1.0, 0.0}, {2.0, 1.0, 0.0}};
-  CostContext context{&reference, {0.325, 1.0, 0.0}, 0.1, 0.0, {}};
+  CostContext context{&reference, {0.625, 1.0, 0.0}, 0.1, 0.0, {}};
   for (Aggregation a : {Aggregation::kSum, Aggregation::kMax}) {
     CostParams p = srParams(a);
     p.term("slope").power = 2.0;
     const TerrainCostModel model(f.map, f.layers, p);
     const TrajectoryCostBreakdown b = TrajectoryCost(model).evaluate(states, controls, context);
-    const double s = a == Aggregation::kSum ? 0.02 + 0.03 + 0.04 + 0.05 + 0.06 : 0.06;
+    const double s = a == Aggregation::kSum ? 0.08 + 0.09 + 0.10 + 0.11 + 0.12 : 0.12;
     EXPECT_NEAR(b.term("slope"), 10.0 * s * s, 1e-5);  // alpha S^beta with S summed or maximised
     EXPECT_NEAR(b.term("roughness"), 1000.0 * (a == Aggregation::kSum ? 0.005 : 0.001), 1e-4);
     EXPECT_NEAR(b.term("reference"), 0.0, 1e-6);
@@ -168,14 +168,17 @@ TEST(CostTerms, SegmentCostForPlanners) {
   f.layers.roughness_m.setZero();
   const TerrainCostModel sr(f.map, f.layers, srParams(Aggregation::kSum));
   // Zero terrain cost: the cost is the length (minCostPerMetre = 1 is tight).
-  EXPECT_NEAR(sr.segmentCost({0.1, 0.1}, {1.3, 0.6}), 1.3, 1e-9);
+  EXPECT_NEAR(sr.segmentCost({0.4, 0.4}, {1.6, 0.9}), 1.3, 1e-9);
   f.layers.slope_rad.setConstant(0.1f);
   const TerrainCostModel tilted(f.map, f.layers, srParams(Aggregation::kSum));
-  EXPECT_NEAR(tilted.segmentCost({0.1, 0.1}, {1.3, 0.6}), 1.3 * (1.0 + 10.0 * 0.1), 1e-5);
+  EXPECT_NEAR(tilted.segmentCost({0.4, 0.4}, {1.6, 0.9}), 1.3 * (1.0 + 10.0 * 0.1), 1e-5);
   // Across the untraversable column under ST: infinite.
   const TerrainCostModel st(f.map, f.layers, stParams(Aggregation::kSum));
   EXPECT_TRUE(std::isinf(st.segmentCost({0.5, 1.0}, {1.9, 1.0})));
   EXPECT_TRUE(std::isinf(sr.segmentCost({0.5, 1.0}, {2.5, 1.0})));  // leaves the map
+  // The footprint (0.3 m) may not hang over the map's edge.
+  EXPECT_TRUE(std::isinf(sr.segmentCost({1.0, 1.0}, {1.0, 1.8})));
+  EXPECT_FALSE(std::isinf(sr.segmentCost({1.0, 1.0}, {1.0, 1.65})));
 }
 
 TEST(CostTerms, ReferenceModeAgreesWithPrecomputedLayers) {

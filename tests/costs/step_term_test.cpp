@@ -42,7 +42,8 @@ TEST(StepTerm, APitGivesItsDepthWhereTheFootprintCoversTheWall) {
   for (int ix = 0; ix < 60; ++ix) {
     const bool covers_wall = (ix >= 14 && ix <= 25) || (ix >= 39 && ix <= 50);
     EXPECT_EQ(valueAt(model, "step", ix, 32), covers_wall ? kDepth : 0.0f) << ix;
-    EXPECT_FALSE(collisionAt(model, ix, 32)) << ix;  // critical_m 0: a cost only
+    // critical_m 0: a cost only; a collision only where the footprint leaves the map.
+    EXPECT_EQ(collisionAt(model, ix, 32), ix < 6 || ix >= 54) << ix;
   }
   // The pit floor away from the walls and the ground far from it are flat.
   EXPECT_EQ(valueAt(model, "step", 32, 32), 0.0f);
@@ -75,14 +76,14 @@ TEST(StepTerm, CriticalStepMakesACollision) {
   const ElevationMap map = pitMap();
   const TerrainModel below(map, stepSetup(0.04));
   EXPECT_TRUE(collisionAt(below, 22, 32));   // 0.05 > 0.04
-  EXPECT_FALSE(collisionAt(below, 5, 5));    // flat
+  EXPECT_FALSE(collisionAt(below, 8, 8));    // flat
   EXPECT_FALSE(collisionAt(below, 32, 32));  // the pit floor
   const TerrainModel above(map, stepSetup(0.06));
   EXPECT_FALSE(collisionAt(above, 22, 32));
   // A trajectory across the wall is a collision under the lower critical value only.
   std::vector<Pose2> states;
   std::vector<Twist> controls;
-  for (int ix = 2; ix <= 30; ++ix) {
+  for (int ix = 8; ix <= 30; ++ix) {
     const Eigen::Vector2d c = centreOf(below, ix, 32);
     states.push_back({c.x(), c.y(), 0.0});
     controls.push_back({0.5, 0.0});

@@ -33,7 +33,7 @@ TEST(VarianceTerm, ReadsTheLargestDeviationInTheFootprint) {
     // The footprint (6 cells) around (ix, 20) holds the cell when |ix - 20| <= 6.
     const float expected = std::abs(ix - 20) <= 6 ? std::sqrt(0.03f * 0.03f) : 0.0f;
     EXPECT_EQ(valueAt(model, "variance", ix, 20), expected) << ix;
-    EXPECT_FALSE(collisionAt(model, ix, 20));
+    EXPECT_EQ(collisionAt(model, ix, 20), ix < 6 || ix >= 34) << ix;  // footprint off the map
   }
   const Eigen::Vector2d c = centreOf(model, 22, 20);
   EXPECT_NEAR(model.costModel().stateCost(c.x(), c.y()).cost, 1000.0 * 0.03, 1e-3);
@@ -45,12 +45,12 @@ TEST(VarianceTerm, ReadsTheLargestDeviationInTheFootprint) {
 
 TEST(VarianceTerm, CriticalDeviationMakesACollisionAndUnknownCellsStayCollisions) {
   ElevationMap map = oneUncertainCell();
-  map.at(5, 5) = std::numeric_limits<float>::quiet_NaN();
+  map.at(10, 10) = std::numeric_limits<float>::quiet_NaN();
   const TerrainModel model(map, varianceSetup(0.02));
   EXPECT_TRUE(collisionAt(model, 24, 20));   // 0.03 > 0.02
   EXPECT_FALSE(collisionAt(model, 30, 20));  // out of the footprint's reach
-  EXPECT_TRUE(collisionAt(model, 5, 5));     // unknown cell
-  EXPECT_FALSE(collisionAt(model, 6, 5));    // next to it: the known cells' deviation, 0
+  EXPECT_TRUE(collisionAt(model, 10, 10));   // unknown cell
+  EXPECT_FALSE(collisionAt(model, 11, 10));  // next to it: the known cells' deviation, 0
   const TerrainModel looser(map, varianceSetup(0.04));
   EXPECT_FALSE(collisionAt(looser, 24, 20));
 }

@@ -10,6 +10,7 @@
 #include "terranav/robot/footprint.hpp"
 #include "terranav/robot/pose_validity.hpp"
 #include "terranav/robot/tip_over.hpp"
+#include "terranav/terrain/footprint_disk.hpp"
 #include "terranav/terrain/terrain_analysis.hpp"
 
 namespace terranav {
@@ -121,7 +122,11 @@ TEST(PoseValidity, FaultsOnCraftedTerrain) {
   EXPECT_EQ(validity.check({1.0, 1.5, 0.0}), PoseFault::kNone);
   EXPECT_EQ(validity.check({-0.1, 1.5, 0.0}), PoseFault::kOffMap);
   EXPECT_EQ(validity.check({4.5, 1.5, 0.0}), PoseFault::kOffMap);
-  EXPECT_EQ(validity.check({0.2, 2.5, 0.0}), PoseFault::kUnknown);
+  // The footprint (0.3 m) must lie on the map: the world ends at its edge.
+  EXPECT_EQ(validity.check({0.25, 1.5, 0.0}), PoseFault::kOffMap);
+  EXPECT_EQ(validity.check({1.0, 2.8, 0.0}), PoseFault::kOffMap);
+  EXPECT_EQ(validity.check({0.35, 1.5, 0.0}), PoseFault::kNone);
+  EXPECT_EQ(validity.check({0.4, 2.5, 0.0}), PoseFault::kUnknown);
   EXPECT_EQ(validity.check({0.7, 2.5, 0.0}), PoseFault::kUntraversable) << "unknown in the disk";
   EXPECT_EQ(validity.check({1.75, 0.6, 0.0}), PoseFault::kUntraversable) << "block edge nearby";
   EXPECT_EQ(validity.check({3.6, 1.5, 0.0}), PoseFault::kSlope);
@@ -145,13 +150,16 @@ TEST(PoseValidity, MasksMatchThePerPoseReference) {
   const TerrainLayers layers = analyzeTerrain(map, TerrainAnalysisParams{});
   RobotParams robot;
   const PoseValidity validity(map, layers, robot);
+  const std::size_t disk_size = diskCellOffsets(robot.footprint_radius_m / 0.05).size();
   int base_free = 0, base_blocked = 0;
   for (int iy = 0; iy < 50; ++iy)
     for (int ix = 0; ix < 50; ++ix) {
       const Eigen::Vector2d c = map.geometry().cellCenter({ix, iy});
       // Reference footprint: every disk cell known and traversable.
-      bool footprint_ok = true;
-      for (const CellIndex& f : footprintCells(map.geometry(), c, robot.footprint_radius_m))
+      const std::vector<CellIndex> cells =
+          footprintCells(map.geometry(), c, robot.footprint_radius_m);
+      bool footprint_ok = cells.size() == disk_size;  // none clipped at the map's edge
+      for (const CellIndex& f : cells)
         footprint_ok = footprint_ok && layers.traversable(f.ix, f.iy) && map.isKnown(f.ix, f.iy);
       const bool limits_ok = layers.slope_rad(ix, iy) <= robot.max_slope_rad &&
                              layers.roughness_m(ix, iy) <= robot.max_roughness_m;

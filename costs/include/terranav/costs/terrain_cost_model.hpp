@@ -5,9 +5,9 @@
 // per-cell table built once from the analysis layers: row = one value per terrain term, then
 // the collision flag; one nearest-cell lookup per state reads it (precomputed mode). The
 // reference mode computes the inputs with the paper's literal per-point plane fit and
-// nearest-untraversable search instead (tests and speed comparisons). Unknown (NaN) or off-map
-// cells are collisions; each terrain term reads the unknown cells around a state as its
-// settings' unknown_cells says (cost_params.hpp).
+// nearest-untraversable search instead (tests and speed comparisons). A state on an unknown (NaN)
+// cell, or whose footprint disk leaves the map, is a collision; each terrain term reads the
+// unknown cells around a state as its settings' unknown_cells says (cost_params.hpp).
 
 #include <array>
 #include <cstdint>
@@ -30,7 +30,7 @@ constexpr int kMaxTerrainTerms = 8;
 /// Terrain values at one state and what the active terms make of them.
 struct TerrainState {
   TerrainInputs inputs;    ///< terrain inputs (NaN if unknown or not needed)
-  bool collision = false;  ///< collision under the active terms (or unknown / off map)
+  bool collision = false;  ///< collision under the active terms (or unknown, footprint off map)
   bool known = false;      ///< on the map with a known cell
   int value_count = 0;     ///< number of active terrain terms
   std::array<float, kMaxTerrainTerms> values{};  ///< per terrain term, in evaluation order
@@ -137,6 +137,7 @@ class TerrainCostModel {
   float size_x_f_ = 0.0f, size_y_f_ = 0.0f;
   std::int32_t size_x_ = 0;
   std::int32_t off_map_index_ = 0;
+  int footprint_reach_ = 0;  ///< diskReach of the footprint: nearer the edge is a collision
 };
 
 }  // namespace terranav

@@ -4,7 +4,8 @@
 // (nearest lookup: its support plane, slope, roughness and footprint are that cell's), so the
 // predicate is constant over a cell for a given heading and segments can be checked exactly.
 // A pose is valid when:
-//  - it is on the map;
+//  - it is on the map with its whole footprint disk (the world ends at the map's edge; unknown
+//    cells may be allowed, cells beyond the edge never are);
 //  - every cell of the footprint disk (robot.footprint_radius_m) is known (unless allowed) and
 //    traversable (terrain analysis mask);
 //  - the plane-fit slope and roughness are within robot.max_slope_rad / max_roughness_m;

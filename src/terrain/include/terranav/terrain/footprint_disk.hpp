@@ -28,6 +28,16 @@ constexpr double diskSquaredLimit(double radius) {
 /// (a disk wider than the map is clipped to it anyway).
 std::vector<int> diskHalfWidths(double radius_cells, int cap = INT_MAX);
 
+/// The cells a disk of radius radius_cells (r / res) around a cell centre reaches along each axis
+/// (diskHalfWidths(radius_cells)[0]).
+int diskReach(double radius_cells);
+
+/// Whether the disk of reach `reach` (diskReach) around cell (ix, iy) lies wholly on the grid:
+/// the world ends at the map's edge, so a footprint must not hang over it.
+inline bool diskOnGrid(const GridGeometry& g, int ix, int iy, int reach) {
+  return ix >= reach && iy >= reach && ix < g.size_x - reach && iy < g.size_y - reach;
+}
+
 /// Offsets (dx, dy) of the disk around a cell centre, by rows of increasing dy, dx increasing.
 std::vector<CellIndex> diskCellOffsets(double radius_cells);
 
