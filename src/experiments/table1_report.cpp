@@ -143,9 +143,9 @@ std::string tableHead(const Table1Options& o, const RunInfo& info) {
              : "straight line from the current pose to the goal rebuilt every step, ")
      << "success = within " << o.follow.goal_tolerance_m << " m of the goal in at most "
      << o.follow.max_steps << " steps. Safe success additionally requires every executed "
-     << "pose to pass the shared pose-validity predicate (footprint cells known and Sock-"
-     << "traversable, plane-fit slope <= 0.2 rad and roughness <= 0.01 m, static tip-over "
-     << "margin, chassis clear of the terrain)."
+     << "pose to pass the shared pose-validity predicate (footprint on the map, its cells "
+     << "known and Sock-traversable, plane-fit slope <= 0.2 rad and roughness <= 0.01 m, "
+     << "static tip-over margin, chassis clear of the terrain)."
      << (bullet ? " Physically safe: a success with no tipped, slid, stuck or left_map event in "
                   "Bullet (sim_events.hpp); chassis contact alone does not count."
          : o.replay_bullet

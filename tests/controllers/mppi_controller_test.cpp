@@ -1,6 +1,6 @@
-// MPPI controller: reaches a goal on flat ground, stops when every sample collides, leaves a
-// collision state beside a wall when told to escape, is deterministic for a seed, and rejects
-// invalid parameters.
+// MPPI controller: reaches a goal on flat ground, keeps its footprint on the map, stops when
+// every sample collides, leaves a collision state beside a wall when told to escape, is
+// deterministic for a seed, and rejects invalid parameters.
 
 #include <cmath>
 #include <vector>
@@ -92,6 +92,22 @@ TEST(MppiController, StraightPathOnFlatMapReachesTheGoal) {
   for (const Pose2& p : poses) EXPECT_NEAR(p.y, 2.0, 0.3);
   EXPECT_GE(poses.size(), 90u);
   EXPECT_LE(poses.size(), 200u);
+}
+
+TEST(MppiController, KeepsTheFootprintOnTheMapWhenTheGoalLiesAtItsEdge) {
+  // The goal sits in the map's corner, 0.05 m from both edges: the 0.3 m footprint may not
+  // follow it there, so the robot stops short, its whole disk still on the map.
+  const FlatWorld w;
+  const TerrainCostModel model(w.map, w.layers, CostParams{});
+  const TrajectoryCost cost(model);
+  MppiController c(cost, MppiParams{});
+  const Pose2 goal{5.95, 3.95, 0.0};
+  const Path poses = drive(c, {4.0, 2.5, 0.0}, goal, 300);
+  for (const Pose2& p : poses) {
+    EXPECT_LT(p.x, 5.7) << p.y;  // cells whose disk reaches past x = 6 m start at 5.7 m
+    EXPECT_LT(p.y, 3.7) << p.x;
+  }
+  EXPECT_LT(distance(poses.back(), goal), 0.6);  // it did drive there
 }
 
 TEST(MppiController, AllCollisionBatchReturnsStopWithoutNaN) {
