@@ -12,6 +12,7 @@ mppi:
   predefined_cold_start: true
   predefined_every_step: true
   include_mean_sample: true
+  escape_distance: 0
   threads: 1
   seed: 1
 costs:
@@ -25,9 +26,9 @@ costs:
     goal_angle: {enabled: true, cost_weight: 1, cost_power: 1, threshold: 0.2}
     backward: {enabled: true, cost_weight: 50, cost_power: 1}
     control_effort: {enabled: false, cost_weight: 1, cost_power: 1, v_scale_mps: 0.5, w_scale_radps: 1.3}
-    slope_traversability: {enabled: true, cost_weight: 10, cost_power: 1, inflation_radius: 0.5}
-    slope: {enabled: true, cost_weight: 10, cost_power: 1}
-    roughness: {enabled: true, cost_weight: 1000, cost_power: 1}
+    slope_traversability: {enabled: true, cost_weight: 10, cost_power: 1, inflation_radius: 0.5, unknown_cells: traversable}
+    slope: {enabled: true, cost_weight: 10, cost_power: 1, unknown_cells: traversable}
+    roughness: {enabled: true, cost_weight: 1000, cost_power: 1, unknown_cells: traversable}
     step: {enabled: false, cost_weight: 500, cost_power: 1, critical_m: 0}
     stability: {enabled: false, cost_weight: 10, cost_power: 1, min_margin_rad: 0}
     variance: {enabled: false, cost_weight: 1000, cost_power: 1, critical_m: 0}

@@ -12,6 +12,7 @@ mppi:
   predefined_cold_start: true
   predefined_every_step: false
   include_mean_sample: false
+  escape_distance: 0
   threads: 1
   seed: 1
 costs:
