@@ -97,8 +97,8 @@ class BulletPlant final : public Plant {
   BulletWorld world_;
   DiffDriveModel model_;
   double dt_;
-  double delay_s_ = 0.0,
-         rest_s_ = 0.0;  ///< the period split at the command delay (rest = dt without one)
+  double delay_s_ = 0.0;  ///< the part of the period before the command acts
+  double rest_s_ = 0.0;   ///< the part after it (dt without a delay)
   Twist velocity_;
   Path trajectory_;
   std::vector<PoseSample3> samples_;

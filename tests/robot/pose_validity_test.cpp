@@ -150,7 +150,7 @@ TEST(PoseValidity, MasksMatchThePerPoseReference) {
   const TerrainLayers layers = analyzeTerrain(map, TerrainAnalysisParams{});
   RobotParams robot;
   const PoseValidity validity(map, layers, robot);
-  const std::size_t disk_size = diskCellOffsets(robot.footprint_radius_m / 0.05).size();
+  const std::size_t disk_size = diskCellOffsets(robot.footprint_radius_m / map.resolution()).size();
   int base_free = 0, base_blocked = 0;
   for (int iy = 0; iy < 50; ++iy)
     for (int ix = 0; ix < 50; ++ix) {
